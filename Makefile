@@ -1,0 +1,38 @@
+# vprun: two commands get you from a fresh clone to a full run and the tests.
+#   make run    create .venv (if absent), install the lock and the package, run snakemake -c2
+#   make test   the same environment, then pytest
+PYTHON ?= python3.11
+VENV   ?= .venv
+BIN     = $(VENV)/bin
+STAMP   = $(VENV)/.installed
+
+.PHONY: run test lint report lock clean
+
+$(BIN)/python:
+	$(PYTHON) -m venv $(VENV)
+
+$(STAMP): environment-lock.txt pyproject.toml | $(BIN)/python
+	$(BIN)/python -m pip install --upgrade --quiet pip
+	$(BIN)/python -m pip install --quiet -r environment-lock.txt
+	$(BIN)/python -m pip install --quiet --no-deps -e .
+	touch $(STAMP)
+
+run: $(STAMP)
+	PATH="$(abspath $(BIN)):$$PATH" $(BIN)/snakemake -c2 --workflow-profile workflow/profiles/default
+
+test: $(STAMP)
+	PATH="$(abspath $(BIN)):$$PATH" $(BIN)/python -m pytest
+
+lint: $(STAMP)
+	$(BIN)/ruff check .
+	PATH="$(abspath $(BIN)):$$PATH" $(BIN)/snakemake --lint
+
+report: $(STAMP)
+	PATH="$(abspath $(BIN)):$$PATH" $(BIN)/snakemake -c2 --workflow-profile workflow/profiles/default --report results/report.html
+
+# Regenerate the pinned lock from requirements.in (needs uv: pip install uv).
+lock:
+	uv pip compile requirements.in --python-version 3.11 -o environment-lock.txt
+
+clean:
+	rm -rf results logs .snakemake

@@ -1,0 +1,144 @@
+# vprun default configuration.
+# Every key is validated at start against workflow/schemas/config.schema.yaml;
+# see config/README.md for what each key does and how to change one key only
+# (snakemake -c2 --configfile my-changes.yaml merges your file over this one).
+
+# ---------------------------------------------------------------------------
+# Where the trial data come from.
+data:
+  # synthetic: generate the embedded physics-based dataset (works offline);
+  # figshare: download the paper's data from figshare (needs internet);
+  # local: use a dataset folder in the data-contract layout at data.local_path.
+  source: synthetic
+  # Folder of a contract dataset (subjects.csv, trials.csv, *.c3d); only for source: local.
+  local_path: null
+  figshare:
+    # Base URL of the figshare REST API v2 (tests point it at a local server).
+    api_url: https://api.figshare.com/v2
+    # Base URL of figshare's file download service.
+    download_url: https://figshare.com/ndownloader/files
+    # Public article id; when null, the private share link below is used with the registry file.
+    article_id: null
+    # Token of the private share link from the paper's data statement (figshare.com/s/<token>).
+    private_link: f52bb001615718f5de80
+    # CSV registry (columns id, name, md5, size) used for a private link, where the API cannot list files.
+    registry: data/figshare_registry.csv
+    # Number of attempts per HTTP request before giving up (exponential backoff between them).
+    retries: 4
+    # First backoff delay in seconds; doubles after each failed attempt.
+    backoff_s: 1.0
+    # Seconds to wait for a server answer before a request counts as failed.
+    timeout_s: 60
+    # Name of the adapter that converts the downloaded files into a contract folder.
+    adapter: drama2020
+
+# ---------------------------------------------------------------------------
+# The embedded synthetic dataset (used when data.source is synthetic).
+synthetic:
+  # Seed of the random generator: the same seed gives byte-identical files.
+  seed: 20200527
+  # paper: 10 subjects x (V0 15, V10 15, C0 12, C10 8) trials; small: a fast subset for tests.
+  scale: paper
+  # Standard deviation of white noise on each force-plate channel (N, N*mm scaled to N*m*1000).
+  plate_noise_n: 2.0
+  # Standard deviation of white noise on marker coordinates (m).
+  marker_noise_m: 0.0002
+  # Angular scatter (rad, s.d.) of GRF directions about the line to the VP (sets R^2 of the 90 % dataset).
+  grf_angle_scatter_rad: 0.035
+  # Peak of the impact transient added in the first ~10 % of stance (body weights).
+  impact_peak_bw: 0.8
+
+# ---------------------------------------------------------------------------
+# Preprocessing of each trial (experimental half).
+preprocess:
+  # Zero-lag Butterworth low-pass (filtfilt): order of the single pass; the
+  # forward-backward filter doubles it. 4th order is the usual gait-lab choice.
+  filter_order: 4
+  # Marker cut-off (Hz). ~10-15 Hz keeps running kinematics (Winter 2009) and removes marker jitter.
+  marker_cutoff_hz: 12.0
+  # Force cut-off (Hz). Running GRFs carry impact content up to ~50 Hz; lower cut-offs smear the impact peak.
+  force_cutoff_hz: 50.0
+  # Stance = longest run of samples with vertical GRF on the subject above this threshold (N).
+  stance_threshold_n: 20.0
+  # Longest marker gap (point frames) that is filled by cubic interpolation; a longer gap excludes the trial.
+  max_gap_frames: 10
+
+# ---------------------------------------------------------------------------
+# Per-stance analysis (experimental half).
+analysis:
+  # Samples of the stance-normalised time series (0 ... 100 % of stance).
+  n_normalised: 101
+  # Stance instants per trial in the R^2 sums (the paper's N_% = 100).
+  r2_instants: 100
+  # Fraction of stance dropped at the start for the 90 % dataset.
+  drop_fraction: 0.10
+  # Conditions that enter the statistics (C0 is read and counted but has no VP).
+  stats_conditions: [V0, V10, C10]
+
+# ---------------------------------------------------------------------------
+# Statistics (Table 1).
+stats:
+  # Significance level for post hoc superscripts and bold p-values.
+  alpha: 0.05
+
+# ---------------------------------------------------------------------------
+# TSLIP simulation (paper Table A1 and section 2.2).
+simulation:
+  model:
+    # Body mass (kg).
+    mass_kg: 80.0
+    # Trunk moment of inertia about the CoM (kg m^2).
+    inertia_kgm2: 5.0
+    # Leg spring stiffness (N/m).
+    stiffness_n_per_m: 18000.0
+    # Bilinear damper coefficient c in F_dp = c * ldot * (l - l0) (N s / m^2); see config/README.md.
+    damping_n_s_per_m2: 680.0
+    # Leg rest length (m).
+    leg_length_m: 1.0
+    # Distance hip - CoM along the trunk axis, hip below the CoM (m).
+    hip_to_com_m: 0.1
+    # Gravitational acceleration (m/s^2).
+    gravity_m_per_s2: 9.81
+  base_gait:
+    # Forward speed at apex of the periodic gait (m/s).
+    speed_m_per_s: 5.0
+    # Distance from the CoM to the virtual point (m).
+    r_vp_m: 0.30
+    # VP angle in the CoM-centred, gravity-aligned frame (deg); -180 is straight below the CoM.
+    theta_vp_deg: -180.0
+    # Trunk angular excursion during stance that picks one gait out of the periodic family (deg).
+    trunk_excursion_deg: 4.45
+  controller:
+    # Gain of the VP-angle law theta_VP,i = theta_VP,i-1 + k_vp (theta_C_des - dtheta_C) (-).
+    k_vp: 0.5
+    # Which trunk measure enters the VP law: see config/README.md.
+    trunk_measure: mean_angle_last_step
+    # Leg-angle gains (k_xdot, k_xdot0 / k_xdot) per drop height, interpolated linearly in |dz|
+    # between the appendix values (0.25, 0.5) at -0.10 m and (0.2, 0.3) at -0.40 m.
+    k_xdot_at_10cm: 0.25
+    k_xdot0_ratio_at_10cm: 0.5
+    k_xdot_at_40cm: 0.2
+    k_xdot0_ratio_at_40cm: 0.3
+  stepdown:
+    # Step-down heights at step 0 (m, negative = down).
+    dz_m: [-0.10, -0.20, -0.30, -0.40]
+    # Steps per simulated gait (after step -1).
+    n_steps: 100
+    # Apex state within this relative tolerance of the fixed point counts as recovered.
+    recovery_rtol: 0.01
+  solver:
+    # Integrator tolerances (the paper's ode113 used 1e-12).
+    rtol: 1.0e-12
+    atol: 1.0e-12
+  # Samples per stance of the stored time series.
+  n_normalised: 101
+  # k_vp values scanned to choose the controller default.
+  k_vp_scan: [0.1, 0.2, 0.3, 0.5, 0.7, 1.0]
+  # General sweep: each list expands into grid points; chunks of chunk_size points are one job each.
+  sweep:
+    dz_m: [-0.10, -0.20]
+    r_vp_m: [0.30]
+    theta_vp_deg: [-180.0]
+    speed_m_per_s: [5.0]
+    k_vp: [0.5]
+    chunk_size: 50

@@ -1,0 +1,26 @@
+# Helpers shared by all stages. Validation happens here, at parse time, so a
+# bad config stops the run before any job is scheduled.
+try:
+    from vprun.config import validate_config
+except ModuleNotFoundError as exc:  # pragma: no cover - message for a user
+    raise WorkflowError(
+        "the vprun package is not installed in this environment; run "
+        "'pip install -r environment-lock.txt && pip install -e .' (or 'make run')"
+    ) from exc
+
+validate_config(config, workflow.source_path("../schemas/config.schema.yaml"))
+
+# Every stage registers the files that make up its results here; the manifest
+# (provenance.smk) depends on all of them, and `rule all` on the manifest.
+FINAL_TARGETS = []
+
+
+def register_targets(*paths):
+    """Add final outputs of a stage to the manifest's inputs."""
+    FINAL_TARGETS.extend(paths)
+    return list(paths)
+
+
+def log_path(name):
+    """Log files live outside results/ so that the manifest stays reproducible."""
+    return f"logs/{name}.log"

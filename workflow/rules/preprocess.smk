@@ -1,0 +1,1 @@
+# Stage: preprocess (rules are added by the issue that builds this stage).

@@ -1,0 +1,1 @@
+# Stage: virtual_point (rules are added by the issue that builds this stage).
