@@ -126,3 +126,22 @@ def write_manifest(results_dir: str | os.PathLike[str], manifest: str | os.PathL
         lines.append(f"{file_sha256(path)}  {(Path(root.name) / rel).as_posix()}\n")
     write_text("".join(lines), manifest)
     return len(lines)
+
+
+def netcdf_provenance(parameters: Mapping[str, Any], *, repo: str = ".") -> dict[str, Any]:
+    """Global attributes that trace a NetCDF output to code and parameters.
+
+    Pass the result as ``provenance=`` to :func:`vprun.outputs.write_netcdf`.
+    Holds the vprun version, git commit and dirty flag, and the parameters
+    (as JSON) with their SHA-256; no wall-clock time.
+    """
+    from vprun import __version__
+
+    git = git_state(repo)
+    return {
+        "vprun_version": __version__,
+        "git_commit": git["commit"] or "unknown",
+        "git_dirty": str(git["dirty"]),
+        "parameters": json.dumps(parameters, sort_keys=True, default=str),
+        "parameters_sha256": config_hash(parameters),
+    }
