@@ -72,7 +72,8 @@ def validate_config(config: MutableMapping[str, Any], schema_path: str) -> Mutab
     try:
         validate(config, schema_path)
     except WorkflowError as exc:
-        cause = next((a for a in exc.args if isinstance(a, jsonschema.ValidationError)), None)
+        # snakemake wraps the jsonschema error while handling it: it is the context.
+        cause = exc.__context__ if isinstance(exc.__context__, jsonschema.ValidationError) else None
         if cause is None:
             raise
         raise ConfigError("invalid configuration: " + describe_violation(cause)) from None

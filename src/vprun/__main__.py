@@ -1,0 +1,89 @@
+"""Command line of vprun: ``python -m vprun inspect PATH.nc``.
+
+``inspect`` prints what a NetCDF output holds: dimensions, variables with
+their units and long names, global attributes and the provenance record.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+__all__ = ["describe_netcdf", "main"]
+
+
+def describe_netcdf(path: str | Path) -> str:
+    """A human-readable description of the NetCDF file at ``path``.
+
+    Raises
+    ------
+    FileNotFoundError
+        If ``path`` does not exist.
+    ValueError
+        If the file cannot be opened as NetCDF.
+    """
+    import xarray as xr
+
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(f"no such file: {path}")
+    try:
+        ds = xr.open_dataset(path, engine="netcdf4", decode_timedelta=False)
+    except (OSError, ValueError) as exc:
+        raise ValueError(f"{path} is not a readable NetCDF file: {exc}") from exc
+    with ds:
+        lines = [f"file: {path}", "", "dimensions:"]
+        lines += [f"  {name} = {size}" for name, size in ds.sizes.items()]
+
+        def var_lines(variables) -> list[str]:
+            out = []
+            for name, var in variables.items():
+                dims = ", ".join(map(str, var.dims))
+                units = var.attrs.get("units", "-")
+                long_name = var.attrs.get("long_name", "")
+                out.append(f"  {name}({dims}) [{units}] {var.dtype}  {long_name}".rstrip())
+            return out
+
+        lines += ["", "coordinates:", *var_lines(ds.coords)]
+        lines += ["", "variables:", *var_lines(ds.data_vars)]
+        prov = {k: v for k, v in ds.attrs.items() if k.startswith("provenance_")}
+        other = {k: v for k, v in ds.attrs.items() if not k.startswith("provenance_")}
+        lines += ["", "attributes:"]
+        lines += [f"  {k} = {v}" for k, v in other.items()]
+        lines += ["", "provenance:"]
+        if not prov:
+            lines.append("  (none recorded)")
+        for key, value in prov.items():
+            name = key.removeprefix("provenance_")
+            if isinstance(value, str) and value[:1] in "{[":
+                try:
+                    value = json.dumps(json.loads(value), indent=2, sort_keys=True).replace(
+                        "\n", "\n    "
+                    )
+                except json.JSONDecodeError:
+                    pass
+            lines.append(f"  {name} = {value}")
+    return "\n".join(lines) + "\n"
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of ``python -m vprun`` and the ``vprun`` script."""
+    parser = argparse.ArgumentParser(prog="vprun", description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+    p_inspect = sub.add_parser("inspect", help="describe a NetCDF output of the workflow")
+    p_inspect.add_argument("path", help="path of a .nc file, e.g. results/sim/stepdown.nc")
+    args = parser.parse_args(argv)
+    if args.command == "inspect":
+        try:
+            sys.stdout.write(describe_netcdf(args.path))
+        except (FileNotFoundError, ValueError) as exc:
+            print(f"vprun inspect: {exc}", file=sys.stderr)
+            return 2
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

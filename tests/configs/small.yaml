@@ -1,0 +1,3 @@
+# Small configuration for fast tests; merged over config/config.yaml.
+synthetic:
+  scale: small
