@@ -10,6 +10,9 @@ min_version("9.0")
 configfile: "config/config.yaml"
 
 
+report: "workflow/report/workflow.rst"
+
+
 # common.smk validates the config against workflow/schemas/config.schema.yaml
 # before any rule is defined, and holds the helpers the stages share.
 include: "workflow/rules/common.smk"

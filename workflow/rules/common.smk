@@ -24,3 +24,8 @@ def register_targets(*paths):
 def log_path(name):
     """Log files live outside results/ so that the manifest stays reproducible."""
     return f"logs/{name}.log"
+
+
+# The pinned software of every rule, for `snakemake --sdm conda` (make run installs
+# the same lock into .venv). Paths in `conda:` are relative to the .smk file.
+CONDA_ENV = "../envs/vprun.yaml"

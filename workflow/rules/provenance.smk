@@ -1,13 +1,39 @@
-# Provenance record and checksum manifest of everything under results/.
+# Provenance record, the effective configuration, and the checksum manifest of
+# everything under results/.
+
+
+rule config_record:
+    output:
+        report(
+            "results/config.yaml",
+            caption="../report/config.rst",
+            category="Provenance",
+            labels={"file": "configuration"},
+        ),
+    params:
+        config=config,
+    conda:
+        CONDA_ENV
+    log:
+        log_path("config_record"),
+    script:
+        "../scripts/write_config_record.py"
 
 
 rule provenance:
     input:
         data_manifest=DATA_MANIFEST,
     output:
-        "results/provenance.json",
+        report(
+            "results/provenance.json",
+            caption="../report/provenance.rst",
+            category="Provenance",
+            labels={"file": "provenance record"},
+        ),
     params:
         config=config,
+    conda:
+        CONDA_ENV
     log:
         log_path("provenance"),
     script:
@@ -18,8 +44,11 @@ rule manifest:
     input:
         FINAL_TARGETS,
         "results/provenance.json",
+        "results/config.yaml",
     output:
         "results/MANIFEST.sha256",
+    conda:
+        CONDA_ENV
     log:
         log_path("manifest"),
     script:
