@@ -1,0 +1,74 @@
+"""Whole-pipeline budgets (issue 5, item 6): run on demand, not a test.
+
+Measures, in a temporary copy of the project with the default (paper-scale) config:
+
+* a clean ``snakemake -c2`` build (target ≤ 300 s on a 2-core machine),
+* a no-op rerun (target ≤ 5 s),
+* the rerun after changing ``simulation.controller.k_vp`` (target ≤ 60 s),
+
+and writes the figures to ``results/benchmarks/pipeline.json`` of this checkout.
+
+Usage::
+
+    .venv/bin/python benchmarks/bench_pipeline.py
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+BIN = Path(sys.executable).parent
+ITEMS = ("Snakefile", "workflow", "config", "data", "src", "pyproject.toml")
+
+
+def _snakemake(work: Path, *args: str) -> float:
+    env = dict(os.environ, PATH=f"{BIN}{os.pathsep}{os.environ.get('PATH', '')}")
+    t0 = time.perf_counter()
+    proc = subprocess.run([str(BIN / "snakemake"), "-c2", *args], cwd=work, env=env,
+                          capture_output=True, text=True)
+    elapsed = time.perf_counter() - t0
+    if proc.returncode != 0:
+        sys.exit(f"snakemake {' '.join(args)} failed:\n{proc.stderr[-4000:]}")
+    return elapsed
+
+
+def main() -> None:
+    with tempfile.TemporaryDirectory(prefix="vprun-bench-") as tmp:
+        work = Path(tmp) / "proj"
+        work.mkdir()
+        for item in ITEMS:
+            src = ROOT / item
+            if src.is_dir():
+                shutil.copytree(src, work / item, ignore=shutil.ignore_patterns("__pycache__", "raw"))
+            else:
+                shutil.copy2(src, work / item)
+        clean = _snakemake(work)
+        noop = _snakemake(work)
+        cfg = yaml.safe_load((work / "config" / "config.yaml").read_text())
+        k_vp = cfg["simulation"]["controller"]["k_vp"]
+        (work / "kvp.yaml").write_text(yaml.safe_dump({"simulation": {"controller": {"k_vp": k_vp * 1.1}}}))
+        rerun = _snakemake(work, "--configfile", "config/config.yaml", "kvp.yaml")
+    record = {
+        "clean_build_s": round(clean, 2), "clean_build_target_s": 300,
+        "noop_rerun_s": round(noop, 2), "noop_rerun_target_s": 5,
+        "k_vp_rerun_s": round(rerun, 2), "k_vp_rerun_target_s": 60,
+        "cores": 2, "cpu_count": os.cpu_count(),
+    }
+    out = ROOT / "results" / "benchmarks" / "pipeline.json"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps(record, indent=2) + "\n")
+    print(json.dumps(record, indent=2))
+
+
+if __name__ == "__main__":
+    main()
