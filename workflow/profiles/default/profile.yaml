@@ -9,3 +9,5 @@ latency-wait: 10
 keep-incomplete: false
 # Rerun jobs whose params, code, input or software environment changed.
 rerun-triggers: [mtime, params, input, code]
+# After an interrupted run (killed, power loss), redo jobs whose outputs may be incomplete.
+rerun-incomplete: true
