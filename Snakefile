@@ -17,6 +17,7 @@ report: "workflow/report/workflow.rst"
 # before any rule is defined, and holds the helpers the stages share.
 include: "workflow/rules/common.smk"
 include: "workflow/rules/data.smk"
+include: "workflow/rules/figshare.smk"
 include: "workflow/rules/preprocess.smk"
 include: "workflow/rules/virtual_point.smk"
 include: "workflow/rules/stats.smk"

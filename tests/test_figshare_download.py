@@ -1,0 +1,698 @@
+"""Downloader tests against a local server on 127.0.0.1 that mimics figshare.
+
+The server (:class:`FakeFigshare`) answers the API v2 file listing
+(``/v2/articles/{id}/files?page=N&page_size=M``) and the download service
+(``/ndownloader/files/{id}``) and can be told, per path, to fail in a given way
+a given number of times: HTTP errors, truncated bodies, wrong bytes, wrong JSON.
+Waiting between attempts is patched to record the delays instead of sleeping.
+"""
+
+from __future__ import annotations
+
+import errno
+import hashlib
+import json
+import logging
+import os
+import subprocess
+import sys
+import threading
+import time
+import urllib.parse
+from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from vprun.io import figshare
+from vprun.io.figshare import (
+    FigshareAPIError,
+    FigshareDownloadError,
+    FigshareHTTPError,
+    FigshareRegistryError,
+    FigshareSettings,
+    download_figshare,
+    list_article_files,
+    read_registry,
+)
+
+ARTICLE = 12345678
+TOKEN = "f52bb001615718f5de80"
+
+
+def md5(data: bytes) -> str:
+    return hashlib.md5(data).hexdigest()
+
+
+def payload(i: int, size: int = 200_000) -> bytes:
+    """Deterministic, distinct file contents (bigger than one 64 KiB chunk)."""
+    block = hashlib.sha256(str(i).encode()).digest()
+    return (block * (size // len(block) + 1))[:size]
+
+
+class FakeFigshare:
+    """A figshare look-alike: files, paged listing, scripted faults, request log."""
+
+    def __init__(self):
+        self.files: dict[int, tuple[str, bytes]] = {}
+        self.faults: dict[str, list[dict]] = {}
+        self.requests: list[str] = []
+        self.lock = threading.Lock()
+        self.max_page_size = 1000
+        self.need_link: str | None = None  # token the download service demands, if any
+        handler = self._make_handler()
+        self.httpd = ThreadingHTTPServer(("127.0.0.1", 0), handler)
+        self.httpd.daemon_threads = True
+        self.thread = threading.Thread(target=self.httpd.serve_forever, kwargs={"poll_interval": 0.02}, daemon=True)
+        self.thread.start()
+        self.base = f"http://127.0.0.1:{self.httpd.server_address[1]}"
+
+    # -- configuration -------------------------------------------------
+    def add(self, file_id: int, name: str, data: bytes) -> None:
+        self.files[file_id] = (name, data)
+
+    def fail(self, path: str, *faults: dict) -> None:
+        """Answer the next requests to ``path`` (without query) with ``faults``, in order."""
+        self.faults.setdefault(path, []).extend(faults)
+
+    def record(self, file_id: int) -> dict:
+        name, data = self.files[file_id]
+        return {
+            "id": file_id, "name": name, "size": len(data), "is_link_only": False,
+            "download_url": f"https://ndownloader.figshare.com/files/{file_id}",
+            "supplied_md5": md5(data), "computed_md5": md5(data), "mimetype": "application/octet-stream",
+        }
+
+    def settings(self, **changes) -> FigshareSettings:
+        base = dict(
+            api_url=f"{self.base}/v2", download_url=f"{self.base}/ndownloader/files",
+            article_id=ARTICLE, private_link=None, retries=3, backoff_s=0.5, timeout_s=5,
+            page_size=100,
+        )
+        base.update(changes)
+        return FigshareSettings(**base)
+
+    def count(self, path: str) -> int:
+        return sum(1 for r in self.requests if urllib.parse.urlsplit(r).path == path)
+
+    def close(self) -> None:
+        self.httpd.shutdown()
+        self.httpd.server_close()
+
+    # -- serving -------------------------------------------------------
+    def _make_handler(self):
+        fake = self
+
+        class Handler(BaseHTTPRequestHandler):
+            def log_message(self, *args):  # keep test output quiet
+                pass
+
+            def _send(self, status, body: bytes, *, length=None, ctype="application/octet-stream"):
+                self.send_response(status)
+                self.send_header("Content-Type", ctype)
+                if length != "omit":
+                    self.send_header("Content-Length", str(len(body) if length is None else length))
+                self.end_headers()
+                try:
+                    self.wfile.write(body)
+                    self.wfile.flush()
+                except (BrokenPipeError, ConnectionResetError):
+                    pass  # the client gave up (timeout, disk full): that is the test
+                self.close_connection = True
+
+            def do_GET(self):  # noqa: N802 - http.server API
+                with fake.lock:
+                    fake.requests.append(self.path)
+                split = urllib.parse.urlsplit(self.path)
+                query = urllib.parse.parse_qs(split.query)
+                with fake.lock:
+                    queue = fake.faults.get(split.path, [])
+                    fault = queue.pop(0) if queue else None
+                if fault is not None and "delay" in fault:
+                    time.sleep(fault["delay"])  # longer than the client's timeout
+                if fault is not None and "raw" in fault:
+                    self._send(200, fault["raw"], ctype="text/html")
+                    return
+                if fault is not None and "status" in fault:
+                    self._send(fault["status"], b"error page", ctype="text/plain")
+                    return
+                if fault is not None and "json" in fault:
+                    self._send(200, json.dumps(fault["json"]).encode(), ctype="application/json")
+                    return
+                parts = split.path.strip("/").split("/")
+                if parts[:2] == ["v2", "articles"] and len(parts) == 4 and parts[3] == "files":
+                    if int(parts[2]) != ARTICLE:
+                        self._send(404, b'{"message": "Entity not found"}', ctype="application/json")
+                        return
+                    page = int(query.get("page", ["1"])[0])
+                    size = min(int(query.get("page_size", ["10"])[0]), fake.max_page_size)
+                    ids = sorted(fake.files)[(page - 1) * size: page * size]
+                    body = json.dumps([fake.record(i) for i in ids]).encode()
+                    self._send(200, body, ctype="application/json")
+                    return
+                if parts[:2] == ["ndownloader", "files"] and len(parts) == 3:
+                    file_id = int(parts[2])
+                    if file_id not in fake.files:
+                        self._send(404, b"not found", ctype="text/plain")
+                        return
+                    if fake.need_link is not None and query.get("private_link") != [fake.need_link]:
+                        self._send(403, b"forbidden", ctype="text/plain")
+                        return
+                    data = fake.files[file_id][1]
+                    if fault is not None and fault.get("truncate"):
+                        # Content-Length promises everything, the connection closes early.
+                        self._send(200, data[: fault["truncate"]], length=len(data))
+                    elif fault is not None and fault.get("stall"):
+                        # Send part of the body, then hang (the client gets killed meanwhile).
+                        self.send_response(200)
+                        self.send_header("Content-Length", str(len(data)))
+                        self.end_headers()
+                        try:
+                            self.wfile.write(data[: fault["stall"]])
+                            self.wfile.flush()
+                            time.sleep(3)
+                        except (BrokenPipeError, ConnectionResetError):
+                            pass
+                        self.close_connection = True
+                    elif fault is not None and fault.get("short"):
+                        # No Content-Length: the body ends where the connection closes.
+                        self._send(200, data[: fault["short"]], length="omit")
+                    elif fault is not None and fault.get("corrupt"):
+                        self._send(200, bytes([data[0] ^ 0xFF]) + data[1:])
+                    else:
+                        self._send(200, data)
+                    return
+                self._send(404, b"no such route", ctype="text/plain")
+
+        return Handler
+
+
+@pytest.fixture()
+def fake(monkeypatch):
+    # Never send test traffic through a proxy.
+    for var in ("http_proxy", "HTTP_PROXY", "https_proxy", "HTTPS_PROXY", "all_proxy", "ALL_PROXY"):
+        monkeypatch.delenv(var, raising=False)
+    monkeypatch.setenv("NO_PROXY", "127.0.0.1,localhost")
+    server = FakeFigshare()
+    yield server
+    server.close()
+
+
+@pytest.fixture()
+def sleeps(monkeypatch):
+    """Record the backoff delays instead of waiting."""
+    delays: list[float] = []
+    monkeypatch.setattr(figshare, "_sleep", delays.append)
+    return delays
+
+
+def files_in(folder: Path) -> list[str]:
+    return sorted(p.name for p in folder.iterdir()) if folder.exists() else []
+
+
+# ---------------------------------------------------------------------------
+
+
+def test_success_downloads_verifies_and_writes_manifest(fake, sleeps, tmp_path):
+    table_text = b"subject,mass_kg\nS01,70\n"
+    fake.add(101, "S01_V0_01.c3d", payload(1))
+    fake.add(102, "subjects.csv", table_text)
+    table = download_figshare(fake.settings(), tmp_path)
+    files = tmp_path / "files"
+    assert files_in(files) == ["S01_V0_01.c3d", "subjects.csv"]
+    assert (files / "S01_V0_01.c3d").read_bytes() == payload(1)
+    assert (files / "subjects.csv").read_bytes() == table_text
+    assert not (tmp_path / ".partial").exists()
+    text = (tmp_path / "MANIFEST.csv").read_text()
+    assert text == (
+        "name,size,md5,source_url\n"
+        f"S01_V0_01.c3d,200000,{md5(payload(1))},{fake.base}/ndownloader/files/101\n"
+        f"subjects.csv,23,{md5(table_text)},"
+        f"{fake.base}/ndownloader/files/102\n"
+    )
+    assert list(table.columns) == ["name", "size", "md5", "source_url"]
+    assert sleeps == []
+
+
+def test_listing_follows_pagination_over_two_pages(fake, sleeps):
+    for i in range(1, 6):
+        fake.add(200 + i, f"file{i}.bin", payload(i, 10))
+    files = list_article_files(
+        ARTICLE, api_url=f"{fake.base}/v2", download_url=f"{fake.base}/ndownloader/files",
+        page_size=3, retries=1, backoff_s=0, timeout_s=5,
+    )
+    assert [f.name for f in files] == [f"file{i}.bin" for i in range(1, 6)]
+    assert [f.file_id for f in files] == [201, 202, 203, 204, 205]
+    assert [f.md5 for f in files] == [md5(payload(i, 10)) for i in range(1, 6)]
+    assert [f.size for f in files] == [10] * 5
+    pages = [r for r in fake.requests if r.startswith("/v2/")]
+    assert pages == [
+        f"/v2/articles/{ARTICLE}/files?page=1&page_size=3",
+        f"/v2/articles/{ARTICLE}/files?page=2&page_size=3",
+    ]
+
+
+def test_listing_stops_after_an_empty_page_when_the_last_page_is_full(fake, sleeps):
+    for i in range(1, 5):
+        fake.add(300 + i, f"f{i}.bin", b"x")
+    files = list_article_files(
+        ARTICLE, api_url=f"{fake.base}/v2", download_url=f"{fake.base}/ndownloader/files",
+        page_size=2, retries=1, backoff_s=0, timeout_s=5,
+    )
+    assert [f.name for f in files] == ["f1.bin", "f2.bin", "f3.bin", "f4.bin"]
+    assert fake.count(f"/v2/articles/{ARTICLE}/files") == 3  # pages 1, 2 full; page 3 empty
+
+
+def test_md5_mismatch_leaves_no_file_under_its_final_name(fake, sleeps, tmp_path):
+    fake.add(101, "a.bin", payload(1))
+    fake.fail("/ndownloader/files/101", {"corrupt": True})
+    with pytest.raises(FigshareDownloadError) as err:
+        download_figshare(fake.settings(), tmp_path)
+    msg = str(err.value)
+    assert "md5 mismatch for figshare file 'a.bin' (id 101)" in msg
+    assert f"{fake.base}/ndownloader/files/101" in msg
+    assert f"expected {md5(payload(1))}" in msg
+    corrupted = bytes([payload(1)[0] ^ 0xFF]) + payload(1)[1:]
+    assert f"got {md5(corrupted)}" in msg
+    assert files_in(tmp_path / "files") == []
+    assert not (tmp_path / ".partial").exists()
+    assert not (tmp_path / "MANIFEST.csv").exists()
+    assert fake.count("/ndownloader/files/101") == 1  # not retried
+    assert sleeps == []
+
+
+def test_truncated_transfer_is_retried_then_succeeds(fake, sleeps, tmp_path):
+    fake.add(101, "a.bin", payload(1))
+    fake.fail("/ndownloader/files/101", {"truncate": 70_000}, {"short": 1000})
+    download_figshare(fake.settings(retries=3, backoff_s=0.5), tmp_path)
+    assert (tmp_path / "files" / "a.bin").read_bytes() == payload(1)
+    assert fake.count("/ndownloader/files/101") == 3
+    assert sleeps == [0.5, 1.0]  # exponential backoff
+
+
+def test_permanent_truncation_gives_a_clear_error_and_no_file(fake, sleeps, tmp_path):
+    fake.add(101, "a.bin", payload(1))
+    fake.fail("/ndownloader/files/101", *[{"short": 5000}] * 4)
+    with pytest.raises(FigshareDownloadError) as err:
+        download_figshare(fake.settings(retries=4, backoff_s=0.25), tmp_path)
+    msg = str(err.value)
+    assert msg.startswith("downloading figshare file 'a.bin' (id 101): giving up after 4 attempts")
+    assert f"{fake.base}/ndownloader/files/101" in msg
+    assert "transfer ended after 5000 of 200000 bytes" in msg
+    assert sleeps == [0.25, 0.5, 1.0]
+    assert files_in(tmp_path / "files") == []
+    assert not (tmp_path / ".partial").exists()
+    assert not (tmp_path / "MANIFEST.csv").exists()
+
+
+def test_content_length_longer_than_body_counts_as_truncated(fake, sleeps, tmp_path):
+    fake.add(101, "a.bin", payload(1))
+    fake.fail("/ndownloader/files/101", *[{"truncate": 100_000}] * 2)
+    with pytest.raises(FigshareDownloadError) as err:
+        download_figshare(fake.settings(retries=2, backoff_s=0), tmp_path)
+    assert "giving up after 2 attempts" in str(err.value)
+    assert "ChunkedEncodingError" in str(err.value)
+    assert files_in(tmp_path / "files") == []
+
+
+@pytest.mark.parametrize("status", [404, 403])
+def test_client_error_is_not_retried_and_names_file_and_url(fake, sleeps, tmp_path, status):
+    fake.add(101, "a.bin", payload(1))
+    fake.fail("/ndownloader/files/101", {"status": status})
+    with pytest.raises(FigshareHTTPError) as err:
+        download_figshare(fake.settings(), tmp_path)
+    msg = str(err.value)
+    assert f"cannot download figshare file 'a.bin' (id 101) from {fake.base}/ndownloader/files/101" in msg
+    assert f"HTTP {status}" in msg and "not retried" in msg
+    assert fake.count("/ndownloader/files/101") == 1
+    assert sleeps == []
+    assert files_in(tmp_path / "files") == []
+
+
+def test_server_error_then_success_retries(fake, sleeps, tmp_path):
+    fake.add(101, "a.bin", payload(1))
+    fake.fail("/ndownloader/files/101", {"status": 500}, {"status": 503})
+    fake.fail(f"/v2/articles/{ARTICLE}/files", {"status": 502})
+    download_figshare(fake.settings(retries=3, backoff_s=0.5), tmp_path)
+    assert (tmp_path / "files" / "a.bin").read_bytes() == payload(1)
+    assert fake.count("/ndownloader/files/101") == 3
+    assert fake.count(f"/v2/articles/{ARTICLE}/files") == 2
+    assert sleeps == [0.5, 0.5, 1.0]  # listing: one retry; file: two retries
+
+
+def test_server_error_every_time_gives_up_with_a_clear_error(fake, sleeps, tmp_path):
+    fake.add(101, "a.bin", payload(1))
+    fake.fail("/ndownloader/files/101", *[{"status": 500}] * 3)
+    with pytest.raises(FigshareDownloadError) as err:
+        download_figshare(fake.settings(retries=3, backoff_s=0), tmp_path)
+    assert str(err.value).startswith(
+        "downloading figshare file 'a.bin' (id 101): giving up after 3 attempts from "
+        f"{fake.base}/ndownloader/files/101; last error: HTTP 500"
+    )
+
+
+def test_timeout_is_retried_then_succeeds(fake, sleeps, tmp_path):
+    fake.add(101, "a.bin", payload(1))
+    fake.fail("/ndownloader/files/101", {"delay": 1.5})
+    fake.fail(f"/v2/articles/{ARTICLE}/files", {"delay": 1.5})
+    download_figshare(fake.settings(timeout_s=0.5, backoff_s=0.5), tmp_path)
+    assert (tmp_path / "files" / "a.bin").read_bytes() == payload(1)
+    assert fake.count("/ndownloader/files/101") == 2
+    assert fake.count(f"/v2/articles/{ARTICLE}/files") == 2
+    assert sleeps == [0.5, 0.5]
+
+
+def test_unreachable_server_is_retried_then_a_clear_error(sleeps):
+    import socket
+
+    with socket.socket() as probe:  # a port on which nobody listens
+        probe.bind(("127.0.0.1", 0))
+        port = probe.getsockname()[1]
+    with pytest.raises(FigshareDownloadError) as err:
+        list_article_files(
+            ARTICLE, api_url=f"http://127.0.0.1:{port}/v2", download_url="http://127.0.0.1/x",
+            retries=3, backoff_s=0.1, timeout_s=2,
+        )
+    assert str(err.value).startswith(
+        f"listing figshare article {ARTICLE} (page 1): giving up after 3 attempts from "
+        f"http://127.0.0.1:{port}/v2/articles/{ARTICLE}/files?page=1&page_size=100; last error: URLError"
+    )
+    assert "Connection refused" in str(err.value)
+    assert sleeps == [0.1, 0.2]
+
+
+def test_non_json_api_answer_is_a_clear_error(fake, sleeps, tmp_path):
+    fake.fail(f"/v2/articles/{ARTICLE}/files", {"raw": b"<html>maintenance</html>"})
+    with pytest.raises(FigshareAPIError) as err:
+        download_figshare(fake.settings(), tmp_path)
+    assert str(err.value) == (
+        f"figshare API answer for {fake.base}/v2/articles/{ARTICLE}/files?page=1&page_size=100 "
+        "has the wrong shape: expected a JSON list of file records, got non-JSON text starting "
+        "b'<html>maintenance</html>'"
+    )
+
+
+def test_unknown_article_is_a_clear_error(fake, sleeps, tmp_path):
+    with pytest.raises(FigshareHTTPError) as err:
+        download_figshare(fake.settings(article_id=999), tmp_path)
+    assert "figshare API answered HTTP 404" in str(err.value)
+    assert f"{fake.base}/v2/articles/999/files?page=1&page_size=100" in str(err.value)
+    assert sleeps == []
+
+
+@pytest.mark.parametrize(
+    ("answer", "expected"),
+    [
+        ({"files": []}, "expected a JSON list of file records (id, name, size, computed_md5), got a dict with keys ['files']"),
+        ([{"id": 1, "name": "a.bin"}], "missing or invalid: size=None, computed_md5=None/supplied_md5=None"),
+        (["a.bin"], "expected a JSON object with id (integer), name (string), size (integer) and computed_md5, got str"),
+        ([{"id": "x", "name": "a", "size": 1, "computed_md5": "0" * 32}], "missing or invalid: id='x'"),
+        ([{"id": 1, "name": "../a", "size": 1, "computed_md5": "0" * 32}], "is not a plain file name"),
+    ],
+)
+def test_wrong_shape_api_answer_names_what_was_expected(fake, sleeps, tmp_path, answer, expected):
+    fake.fail(f"/v2/articles/{ARTICLE}/files", {"json": answer})
+    with pytest.raises(FigshareAPIError) as err:
+        download_figshare(fake.settings(), tmp_path)
+    assert f"figshare API answer for {fake.base}/v2/articles/{ARTICLE}/files?page=1&page_size=100" in str(err.value)
+    assert "wrong shape" in str(err.value) or "plain file name" in str(err.value)
+    assert expected in str(err.value)
+    assert not (tmp_path / "files").exists()
+
+
+def test_article_without_files_is_a_clear_error(fake, sleeps, tmp_path):
+    with pytest.raises(FigshareAPIError, match=f"figshare article {ARTICLE} lists no files"):
+        download_figshare(fake.settings(), tmp_path)
+
+
+class _FullDisk:
+    """A file object that fails with ENOSPC once ``limit`` bytes are written."""
+
+    def __init__(self, path, limit):
+        self._fh = open(path, "wb")  # noqa: SIM115
+        self.limit = limit
+        self.written = 0
+
+    def write(self, data):
+        if self.written + len(data) > self.limit:
+            raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
+        self.written += len(data)
+        return self._fh.write(data)
+
+    def flush(self):
+        self._fh.flush()
+
+    def close(self):
+        self._fh.close()
+
+
+def test_disk_full_is_a_clear_error_and_leaves_no_partial_file(fake, sleeps, tmp_path, monkeypatch):
+    fake.add(101, "a.bin", payload(1))
+    fake.add(102, "b.bin", payload(2))
+    monkeypatch.setattr(figshare, "_open_output", lambda path: _FullDisk(path, limit=100_000))
+    with pytest.raises(FigshareDownloadError) as err:
+        download_figshare(fake.settings(), tmp_path)
+    msg = str(err.value)
+    assert "cannot write figshare file 'a.bin' (id 101)" in msg
+    assert "ENOSPC: No space left on device" in msg
+    assert "the disk is full: free space and rerun" in msg
+    assert fake.count("/ndownloader/files/101") == 1  # no retry
+    assert files_in(tmp_path / "files") == []
+    assert not (tmp_path / ".partial").exists()
+    assert not (tmp_path / "MANIFEST.csv").exists()
+    # with space again, a rerun completes
+    monkeypatch.setattr(figshare, "_open_output", lambda path: open(path, "wb"))  # noqa: SIM115
+    download_figshare(fake.settings(), tmp_path)
+    assert (tmp_path / "files" / "a.bin").read_bytes() == payload(1)
+    assert (tmp_path / "files" / "b.bin").read_bytes() == payload(2)
+
+
+@pytest.fixture()
+def tiny_tmpfs(tmp_path):
+    """A real 128 KiB tmpfs (needs root and mount; skipped otherwise)."""
+    mnt = tmp_path / "tiny"
+    mnt.mkdir()
+    proc = subprocess.run(
+        ["mount", "-t", "tmpfs", "-o", "size=128k", "tmpfs", str(mnt)],
+        capture_output=True, text=True, check=False,
+    )
+    if proc.returncode != 0:
+        pytest.skip(f"cannot mount a tmpfs here: {proc.stderr.strip()}")
+    yield mnt
+    subprocess.run(["umount", str(mnt)], check=True)
+
+
+def test_disk_full_on_a_real_tiny_filesystem(fake, sleeps, tiny_tmpfs):
+    fake.add(101, "small.bin", payload(1, 20_000))
+    fake.add(102, "big.bin", payload(2, 400_000))  # larger than the 128 KiB file system
+    with pytest.raises(FigshareDownloadError) as err:
+        download_figshare(fake.settings(), tiny_tmpfs)
+    assert "cannot write figshare file 'big.bin' (id 102)" in str(err.value)
+    assert "ENOSPC" in str(err.value)
+    # the verified file stays; the failed one is nowhere, staging is gone
+    assert files_in(tiny_tmpfs / "files") == ["small.bin"]
+    assert not (tiny_tmpfs / ".partial").exists()
+    assert not (tiny_tmpfs / "MANIFEST.csv").exists()
+
+
+def test_rerun_skips_verified_files_and_replaces_bad_ones(fake, sleeps, tmp_path, caplog):
+    fake.add(101, "a.bin", payload(1))
+    fake.add(102, "b.bin", payload(2))
+    fake.add(103, "c.bin", payload(3))
+    download_figshare(fake.settings(), tmp_path)
+    assert fake.count("/ndownloader/files/101") == 1
+    # damage one file, and leave debris of a killed run in the staging folder
+    (tmp_path / "files" / "b.bin").write_bytes(b"damaged")
+    (tmp_path / ".partial").mkdir()
+    (tmp_path / ".partial" / "tmpdebris").write_bytes(b"half a file")
+    (tmp_path / "MANIFEST.csv").unlink()
+    with caplog.at_level(logging.INFO, logger="vprun.io.figshare"):
+        download_figshare(fake.settings(), tmp_path)
+    assert fake.count("/ndownloader/files/101") == 1  # verified, skipped
+    assert fake.count("/ndownloader/files/102") == 2  # md5 differed: fetched again
+    assert fake.count("/ndownloader/files/103") == 1
+    assert (tmp_path / "files" / "b.bin").read_bytes() == payload(2)
+    assert not (tmp_path / ".partial").exists()
+    assert "a.bin: already downloaded, md5 verified, skipped" in caplog.text
+    assert "b.bin: present but md5 differs; removed, downloading again" in caplog.text
+    assert pd.read_csv(tmp_path / "MANIFEST.csv")["name"].tolist() == ["a.bin", "b.bin", "c.bin"]
+
+
+def test_rerun_after_a_failure_resumes_with_the_missing_files(fake, sleeps, tmp_path):
+    fake.add(101, "a.bin", payload(1))
+    fake.add(102, "b.bin", payload(2))
+    fake.fail("/ndownloader/files/102", {"status": 404})
+    with pytest.raises(FigshareHTTPError):
+        download_figshare(fake.settings(), tmp_path)
+    assert files_in(tmp_path / "files") == ["a.bin"]
+    assert not (tmp_path / "MANIFEST.csv").exists()
+    download_figshare(fake.settings(), tmp_path)
+    assert fake.count("/ndownloader/files/101") == 1
+    assert fake.count("/ndownloader/files/102") == 2
+    assert files_in(tmp_path / "files") == ["a.bin", "b.bin"]
+
+
+def test_failed_rerun_removes_the_old_manifest_and_the_unverified_file(fake, sleeps, tmp_path):
+    fake.add(101, "a.bin", payload(1))
+    fake.add(102, "b.bin", payload(2))
+    download_figshare(fake.settings(), tmp_path)
+    assert (tmp_path / "MANIFEST.csv").is_file()
+    (tmp_path / "files" / "b.bin").write_bytes(b"damaged")
+    fake.fail("/ndownloader/files/102", {"status": 404})
+    with pytest.raises(FigshareHTTPError, match="cannot download figshare file 'b.bin'"):
+        download_figshare(fake.settings(), tmp_path)
+    assert not (tmp_path / "MANIFEST.csv").exists()  # a manifest only for a complete download
+    assert files_in(tmp_path / "files") == ["a.bin"]
+
+
+def test_killed_download_leaves_no_file_under_its_final_name_and_a_rerun_completes(
+    fake, sleeps, tmp_path
+):
+    fake.add(101, "a.bin", payload(1))
+    fake.add(102, "b.bin", payload(2))
+    fake.fail("/ndownloader/files/102", {"stall": 100_000})  # one 64 KiB chunk reaches the disk
+    settings = fake.settings()
+    script = (
+        "import sys; from vprun.io.figshare import FigshareSettings, download_figshare; "
+        f"download_figshare(FigshareSettings(**{settings.__dict__!r}), sys.argv[1])"
+    )
+    proc = subprocess.Popen([sys.executable, "-c", script, str(tmp_path)])
+    try:
+        deadline = time.monotonic() + 20
+        staged: list[Path] = []
+        while time.monotonic() < deadline and proc.poll() is None:
+            staged = [p for p in (tmp_path / ".partial").glob("*") if p.stat().st_size >= 65_536] \
+                if (tmp_path / ".partial").exists() else []
+            if staged and (tmp_path / "files" / "a.bin").exists():  # a.bin done, b.bin under way
+                break
+            time.sleep(0.02)
+        assert staged, "the download never reached the stalled file"
+        proc.kill()  # SIGKILL: no cleanup code runs
+        proc.wait(timeout=10)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert files_in(tmp_path / "files") == ["a.bin"]  # b.bin only as debris in .partial
+    assert not (tmp_path / "MANIFEST.csv").exists()
+    download_figshare(settings, tmp_path)
+    assert (tmp_path / "files" / "b.bin").read_bytes() == payload(2)
+    assert fake.count("/ndownloader/files/101") == 1
+    assert not (tmp_path / ".partial").exists()
+
+
+def test_progress_is_logged_per_file_and_in_percent(fake, sleeps, tmp_path, caplog):
+    fake.add(101, "a.bin", payload(1))
+    with caplog.at_level(logging.INFO, logger="vprun.io.figshare"):
+        download_figshare(fake.settings(), tmp_path)
+    lines = [r.getMessage() for r in caplog.records if r.name == "vprun.io.figshare"]
+    assert "file 1 of 1: a.bin" in lines
+    assert f"a.bin: downloading 200000 bytes from {fake.base}/ndownloader/files/101" in lines
+    assert [line.strip() for line in lines if line.endswith("%")] == [
+        f"a.bin: {p} %" for p in range(10, 101, 10)
+    ]
+    assert f"a.bin: downloaded, md5 {md5(payload(1))} verified" in lines
+
+
+# --- private share link ----------------------------------------------------
+
+
+def write_registry(path: Path, rows: list[str]) -> Path:
+    path.write_text(
+        "# figshare registry for tests\nid,name,md5,size\n" + "".join(r + "\n" for r in rows)
+    )
+    return path
+
+
+def test_private_link_downloads_the_registry_files_with_the_token(fake, sleeps, tmp_path):
+    fake.add(501, "S01_V0_01.c3d", payload(1))
+    fake.add(502, "subjects.csv", payload(2, 50))
+    fake.need_link = TOKEN
+    registry = write_registry(
+        tmp_path / "registry.csv",
+        [f"501,S01_V0_01.c3d,{md5(payload(1))},200000", f"502,subjects.csv,{md5(payload(2, 50))},50"],
+    )
+    out = tmp_path / "raw"
+    table = download_figshare(
+        fake.settings(article_id=None, private_link=TOKEN, registry=str(registry)), out
+    )
+    assert files_in(out / "files") == ["S01_V0_01.c3d", "subjects.csv"]
+    assert table["source_url"].tolist() == [
+        f"{fake.base}/ndownloader/files/501?private_link={TOKEN}",
+        f"{fake.base}/ndownloader/files/502?private_link={TOKEN}",
+    ]
+    assert not any(r.startswith("/v2/") for r in fake.requests)  # no API listing
+
+
+def test_private_link_with_a_wrong_token_is_a_clear_403(fake, sleeps, tmp_path):
+    fake.add(501, "a.bin", payload(1))
+    fake.need_link = TOKEN
+    registry = write_registry(tmp_path / "registry.csv", [f"501,a.bin,{md5(payload(1))},200000"])
+    with pytest.raises(FigshareHTTPError) as err:
+        download_figshare(
+            fake.settings(article_id=None, private_link="abcdef", registry=str(registry)),
+            tmp_path / "raw",
+        )
+    assert "HTTP 403" in str(err.value)
+    assert "private link token may be wrong or expired" in str(err.value)
+
+
+def test_empty_registry_is_a_clear_error(tmp_path):
+    registry = tmp_path / "figshare_registry.csv"
+    registry.write_text("# fill me\nid,name,md5,size\n")
+    with pytest.raises(FigshareRegistryError) as err:
+        read_registry(registry, download_url="https://figshare.com/ndownloader/files", private_link=TOKEN)
+    assert str(err.value).startswith(f"figshare registry {registry} lists no files: ")
+    assert f"https://figshare.com/s/{TOKEN}" in str(err.value)
+
+
+def test_shipped_registry_is_empty_and_says_so(root):
+    shipped = root / "data" / "figshare_registry.csv"
+    with pytest.raises(FigshareRegistryError, match="lists no files"):
+        read_registry(shipped, download_url="https://figshare.com/ndownloader/files", private_link=TOKEN)
+    assert "id,name,md5,size" in shipped.read_text().splitlines()
+
+
+@pytest.mark.parametrize(
+    ("rows", "expected"),
+    [
+        (["x,a.bin,0123456789abcdef0123456789abcdef,1"], "id and size must be integers"),
+        (["1,a.bin,nothex,1"], "32-digit hex md5"),
+        (["1,a.bin,0123456789abcdef0123456789abcdef"], "expected 4 fields"),
+        (["1,sub/a.bin,0123456789abcdef0123456789abcdef,1"], "is not a plain file name"),
+        (
+            ["1,a.bin,0123456789abcdef0123456789abcdef,1", "2,a.bin,0123456789abcdef0123456789abcdef,1"],
+            "lists the same file name more than once: a.bin",
+        ),
+    ],
+)
+def test_malformed_registry_rows_are_clear_errors(tmp_path, rows, expected):
+    registry = write_registry(tmp_path / "r.csv", rows)
+    with pytest.raises(FigshareRegistryError, match=expected.replace(".", r"\.")):
+        read_registry(registry, download_url="https://x.org/files", private_link=TOKEN)
+
+
+def test_registry_with_wrong_header_and_missing_registry(tmp_path):
+    bad = tmp_path / "r.csv"
+    bad.write_text("file_id,name,md5\n")
+    with pytest.raises(FigshareRegistryError, match="must start with the header id,name,md5,size"):
+        read_registry(bad, download_url="https://x.org/files", private_link=TOKEN)
+    with pytest.raises(FigshareRegistryError, match="does not exist"):
+        read_registry(tmp_path / "nope.csv", download_url="https://x.org/files", private_link=TOKEN)
+
+
+def test_settings_without_article_or_link_is_a_clear_error(tmp_path):
+    with pytest.raises(FigshareRegistryError, match="set data.figshare.article_id"):
+        download_figshare(FigshareSettings(article_id=None, private_link=None), tmp_path)
+
+
+def test_settings_from_config_rejects_unknown_keys():
+    with pytest.raises(ValueError, match=r"unknown data.figshare keys \['retry'\]"):
+        FigshareSettings.from_config({"retry": 3})
+
+
+def test_default_config_section_builds_settings(default_config):
+    settings = FigshareSettings.from_config(default_config["data"]["figshare"])
+    assert settings.private_link == TOKEN
+    assert settings.article_id is None
+    assert settings.registry == "data/figshare_registry.csv"

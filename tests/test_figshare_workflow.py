@@ -1,0 +1,110 @@
+"""The figshare rules in Snakemake, on a copy of the project, against the local fake figshare."""
+
+from __future__ import annotations
+
+import urllib.parse
+
+import pandas as pd
+import pytest
+from conftest import copy_project, run_snakemake, write_config
+from test_figshare_adapter import SUBJECTS, make_c3d
+from test_figshare_download import ARTICLE, FakeFigshare, md5
+
+pytestmark = pytest.mark.integration
+
+CONFIGS = ("--configfile", "config/config.yaml", "figshare.yaml")
+
+
+STAGE_SNAKEFILE = """\
+# The figshare stage alone (other stages are tested by their own tests).
+configfile: "config/config.yaml"
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/figshare.smk"
+"""
+
+
+@pytest.fixture()
+def project(tmp_path):
+    """A copy of the project whose Snakefile holds only the config validation and the figshare stage.
+
+    This keeps the test independent of the other stages' rules; the lead's full-DAG
+    tests cover the real Snakefile.
+    """
+    work = copy_project(tmp_path / "project")
+    (work / "Snakefile").write_text(STAGE_SNAKEFILE)
+    return work
+
+
+@pytest.fixture()
+def fake(monkeypatch):
+    for var in ("http_proxy", "HTTP_PROXY", "https_proxy", "HTTPS_PROXY", "all_proxy", "ALL_PROXY"):
+        monkeypatch.delenv(var, raising=False)
+    monkeypatch.setenv("NO_PROXY", "127.0.0.1,localhost")
+    server = FakeFigshare()
+    yield server
+    server.close()
+
+
+def figshare_config(fake: FakeFigshare, **changes) -> dict:
+    section = {
+        "api_url": f"{fake.base}/v2",
+        "download_url": f"{fake.base}/ndownloader/files",
+        "article_id": ARTICLE,
+        "retries": 2,
+        "backoff_s": 0.0,
+        "timeout_s": 10,
+    }
+    section.update(changes)
+    return {"data": {"source": "figshare", "figshare": section}}
+
+
+def test_download_and_adapt_rules_build_the_contract_folder(project, fake, tmp_path):
+    make_c3d(tmp_path / "a.c3d", seed=1)
+    make_c3d(tmp_path / "b.c3d", seed=2)
+    fake.add(11, "S01_V0_01.c3d", (tmp_path / "a.c3d").read_bytes())
+    fake.add(12, "S02_C10_03.c3d", (tmp_path / "b.c3d").read_bytes())
+    fake.add(13, "subjects.csv", SUBJECTS.encode())
+    write_config(project / "figshare.yaml", figshare_config(fake, page_size=2))
+    run_snakemake(project, "-c1", "results/dataset/trials.csv", *CONFIGS)
+
+    assert (project / "results/dataset/trials.csv").read_text() == (
+        "subject,condition,trial,file\nS01,V0,1,c3d/S01_V0_01.c3d\nS02,C10,3,c3d/S02_C10_03.c3d\n"
+    )
+    assert (project / "results/dataset/subjects.csv").is_file()
+    manifest = pd.read_csv(project / "data/raw/figshare/MANIFEST.csv")
+    assert manifest["name"].tolist() == ["S01_V0_01.c3d", "S02_C10_03.c3d", "subjects.csv"]
+    assert manifest["md5"].tolist() == [md5(fake.files[i][1]) for i in (11, 12, 13)]
+    assert manifest["source_url"].tolist() == [f"{fake.base}/ndownloader/files/{i}" for i in (11, 12, 13)]
+    pages = [urllib.parse.urlsplit(r).query for r in fake.requests if r.startswith("/v2/")]
+    assert pages == ["page=1&page_size=2", "page=2&page_size=2"]
+    log = (project / "logs/download_figshare.log").read_text()
+    assert "figshare download complete: 3 downloaded, 0 already verified" in log
+
+    # A changed parameter reruns the download; the verified files are not fetched again.
+    write_config(project / "figshare.yaml", figshare_config(fake, page_size=5))
+    run_snakemake(project, "-c1", "results/dataset/trials.csv", *CONFIGS)
+    assert sum(r.startswith("/ndownloader/") for r in fake.requests) == 3
+    log = (project / "logs/download_figshare.log").read_text()
+    assert "figshare download complete: 0 downloaded, 3 already verified" in log
+
+
+def test_rules_exist_only_for_the_figshare_source(project, fake):
+    listed = run_snakemake(project, "--list-rules").stdout.split()
+    assert "download_figshare" not in listed and "adapt_figshare" not in listed
+    write_config(project / "figshare.yaml", figshare_config(fake))
+    listed = run_snakemake(project, *CONFIGS, "--list-rules").stdout.split()
+    assert "download_figshare" in listed and "adapt_figshare" in listed
+
+
+def test_private_link_with_the_shipped_empty_registry_fails_clearly(project, fake):
+    config = figshare_config(fake)
+    config["data"]["figshare"]["article_id"] = None  # the default: private link + registry
+    write_config(project / "figshare.yaml", config)
+    proc = run_snakemake(project, "-c1", "results/dataset/trials.csv", *CONFIGS, check=False)
+    assert proc.returncode != 0
+    log = (project / "logs/download_figshare.log").read_text()
+    assert "figshare registry data/figshare_registry.csv lists no files: " in log
+    assert not (project / "data/raw/figshare/MANIFEST.csv").exists()
+    assert fake.requests == []
