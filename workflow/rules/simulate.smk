@@ -1,1 +1,174 @@
-# Stage: simulate (rules are added by the issue that builds this stage).
+# Stage: simulate -- TSLIP with a VP hip torque (paper section 2.2, Table 2, figures 7-10, A1-A3).
+# Every rule gets only the keys of config["simulation"] it uses, so a changed simulation key reruns
+# only the simulation jobs that depend on it (e.g. a new sweep value reruns no step-down job).
+from vprun.tslip.sweep import chunk_points
+
+SIM = config["simulation"]
+
+# the keys the base gait needs, then what step-down runs and the k_vp scan add
+_SIM_BASE_KEYS = ("model", "base_gait", "solver", "falls", "n_normalised")
+SIM_BASE = {k: SIM[k] for k in _SIM_BASE_KEYS}
+SIM_STEPDOWN = {k: SIM[k] for k in _SIM_BASE_KEYS + ("controller", "stepdown")}
+SIM_SCAN = {k: SIM[k] for k in _SIM_BASE_KEYS + ("controller", "stepdown", "k_vp_scan")}
+SIM_DZ = {f"{float(v):.2f}": float(v) for v in SIM["stepdown"]["dz_m"]}
+SIM_CHUNKS = chunk_points(SIM["sweep"])
+SIM_FIGURES = ["sim_trajectories", "sim_energy", "sim_grf_impulses", "sim_kvp_scan", "sim_sweep"]
+
+
+wildcard_constraints:
+    dz=r"-?\d+\.\d\d",
+    chunk=r"[0-9a-f]{16}",
+
+
+rule base_gait:
+    output:
+        nc="results/sim/base_gait.nc",
+    params:
+        sim=SIM_BASE,
+    conda:
+        CONDA_ENV
+    log:
+        log_path("sim/base_gait"),
+    script:
+        "../scripts/sim_base_gait.py"
+
+
+rule simulate_stepdown:
+    input:
+        base="results/sim/base_gait.nc",
+    output:
+        nc="results/sim/stepdown/dz_{dz}.nc",
+    params:
+        sim=SIM_STEPDOWN,
+        dz=lambda wc: SIM_DZ[wc.dz],
+    conda:
+        CONDA_ENV
+    log:
+        log_path("sim/stepdown_dz_{dz}"),
+    script:
+        "../scripts/sim_stepdown.py"
+
+
+rule combine_stepdown:
+    input:
+        parts=expand("results/sim/stepdown/dz_{dz}.nc", dz=sorted(SIM_DZ)),
+    output:
+        nc="results/sim/stepdown.nc",
+    params:
+        sim=SIM_STEPDOWN,
+    conda:
+        CONDA_ENV
+    log:
+        log_path("sim/combine_stepdown"),
+    script:
+        "../scripts/sim_combine_stepdown.py"
+
+
+rule kvp_scan:
+    input:
+        base="results/sim/base_gait.nc",
+    output:
+        nc="results/sim/kvp_scan.nc",
+    params:
+        sim=SIM_SCAN,
+    conda:
+        CONDA_ENV
+    log:
+        log_path("sim/kvp_scan"),
+    script:
+        "../scripts/sim_kvp_scan.py"
+
+
+rule sweep_chunk:
+    output:
+        nc="results/sim/sweep/chunk_{chunk}.nc",
+    params:
+        sim=SIM_STEPDOWN,
+        points=lambda wc: [list(p) for p in SIM_CHUNKS[wc.chunk]],
+    conda:
+        CONDA_ENV
+    log:
+        log_path("sim/sweep_chunk_{chunk}"),
+    script:
+        "../scripts/sim_sweep_chunk.py"
+
+
+rule sweep_combine:
+    input:
+        chunks=expand("results/sim/sweep/chunk_{chunk}.nc", chunk=sorted(SIM_CHUNKS)),
+    output:
+        nc="results/sim/sweep.nc",
+    params:
+        sim={"sweep": SIM["sweep"]},
+    conda:
+        CONDA_ENV
+    log:
+        log_path("sim/sweep_combine"),
+    script:
+        "../scripts/sim_sweep_combine.py"
+
+
+rule table2_and_stepdown_tables:
+    input:
+        base="results/sim/base_gait.nc",
+        stepdown="results/sim/stepdown.nc",
+    output:
+        table2_csv=report("results/tables/table2_gait_properties.csv",
+                          caption="../report/sim_table2.rst", category="Simulation",
+                          subcategory="Tables"),
+        table2_md="results/tables/table2_gait_properties.md",
+        table2_tex="results/tables/table2_gait_properties.tex",
+        per_step=report("results/tables/stepdown_per_step.csv",
+                        caption="../report/sim_stepdown_per_step.rst", category="Simulation",
+                        subcategory="Tables"),
+        recovery=report("results/tables/stepdown_recovery.csv",
+                        caption="../report/sim_stepdown_recovery.rst", category="Simulation",
+                        subcategory="Tables"),
+    params:
+        sim=SIM_STEPDOWN,
+    conda:
+        CONDA_ENV
+    log:
+        log_path("sim/tables"),
+    script:
+        "../scripts/sim_tables.py"
+
+
+# One rule per figure (a report caption cannot contain a wildcard).
+for _fig in SIM_FIGURES:
+
+    rule:
+        name:
+            f"figure_{_fig}"
+        input:
+            base="results/sim/base_gait.nc",
+            stepdown="results/sim/stepdown.nc",
+            kvp_scan="results/sim/kvp_scan.nc",
+            sweep="results/sim/sweep.nc",
+        output:
+            png=report(f"results/figures/{_fig}.png", caption=f"../report/{_fig}.rst",
+                       category="Simulation", subcategory="Figures"),
+            pdf=f"results/figures/{_fig}.pdf",
+        params:
+            sim=SIM_STEPDOWN,
+            figure=_fig,
+        conda:
+            CONDA_ENV
+        log:
+            log_path(f"sim/figure_{_fig}"),
+        script:
+            "../scripts/sim_figures.py"
+
+
+register_targets(
+    "results/sim/base_gait.nc",
+    "results/sim/stepdown.nc",
+    "results/sim/kvp_scan.nc",
+    "results/sim/sweep.nc",
+    "results/tables/table2_gait_properties.csv",
+    "results/tables/table2_gait_properties.md",
+    "results/tables/table2_gait_properties.tex",
+    "results/tables/stepdown_per_step.csv",
+    "results/tables/stepdown_recovery.csv",
+    *expand("results/figures/{figure}.{ext}", figure=SIM_FIGURES, ext=["png", "pdf"]),
+)

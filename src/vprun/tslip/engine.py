@@ -1,0 +1,167 @@
+"""Stance integration through the fast engine or the scipy reference path.
+
+Both paths integrate the same right-hand side (:mod:`vprun.tslip.kernels`) with the same
+method (DOP853) and tolerances; ``engine="fast"`` runs the numba-compiled integrator,
+``engine="reference"`` runs ``scipy.integrate.solve_ivp`` on the pure-Python right-hand side.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from vprun.tslip.kernels import (
+    N_STATE,
+    STATUS,
+    integrate_stance_nb,
+    sample_stance_nb,
+    stance_events_into,
+    stance_rhs_into,
+)
+
+__all__ = ["SolverSettings", "StanceResult", "integrate_stance", "ENGINES"]
+
+ENGINES = ("fast", "reference")
+
+
+@dataclass(frozen=True)
+class SolverSettings:
+    """Integrator settings.
+
+    Parameters
+    ----------
+    rtol, atol
+        Relative and absolute tolerances (the paper's ode113 used 1e-12 for both).
+    engine
+        ``"fast"`` (numba DOP853) or ``"reference"`` (``solve_ivp`` DOP853, pure-Python RHS).
+    max_steps
+        Most accepted steps per stance before the status ``too_many_steps``.
+    first_step_s
+        First trial step of the fast engine (s); the controller adapts it.
+    """
+
+    rtol: float = 1e-12
+    atol: float = 1e-12
+    engine: str = "fast"
+    max_steps: int = 5000
+    first_step_s: float = 1e-4
+
+    def __post_init__(self) -> None:
+        if self.engine not in ENGINES:
+            raise ValueError(f"SolverSettings.engine must be one of {ENGINES}, got {self.engine!r}")
+        for name in ("rtol", "atol", "first_step_s"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value > 0):
+                raise ValueError(f"SolverSettings.{name} must be > 0, got {value!r}")
+        if self.max_steps < 10:
+            raise ValueError("SolverSettings.max_steps must be >= 10")
+
+
+@dataclass(frozen=True)
+class StanceResult:
+    """Outcome of one stance integration (times from touch-down, s)."""
+
+    status: str
+    duration_s: float
+    end_state: np.ndarray
+    grf_x_zero_s: float
+    grf_x_zero_state: np.ndarray
+    sample_times_s: np.ndarray
+    samples: np.ndarray
+    n_rhs: int
+
+
+_BUFFERS: dict[int, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
+
+
+def _buffers(max_steps: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    if max_steps not in _BUFFERS:
+        _BUFFERS[max_steps] = (np.empty(max_steps), np.empty((max_steps, N_STATE)),
+                               np.empty((max_steps, 13, N_STATE)))
+    return _BUFFERS[max_steps]
+
+
+def _fast(y0, p, settings, t_max, n_samples):
+    node_t, node_y, node_k = _buffers(settings.max_steps)
+    status, t_end, y_end, n_nodes, t_gx, y_gx, n_rhs = integrate_stance_nb(
+        y0, p, settings.rtol, settings.atol, t_max, settings.first_step_s, settings.max_steps,
+        node_t, node_y, node_k)
+    times = np.linspace(0.0, t_end, n_samples) if n_samples else np.empty(0)
+    samples = np.empty((times.size, N_STATE))
+    if times.size:
+        n_rhs += sample_stance_nb(node_t, node_y, node_k, n_nodes, p, times, samples)
+        samples[0] = y0
+        samples[-1] = y_end
+    return STATUS[int(status)], float(t_end), np.array(y_end), float(t_gx), np.array(y_gx), \
+        times, samples, int(n_rhs)
+
+
+def _event(index, direction, terminal):
+    buf = np.empty(5)
+
+    def fun(t, y, p):
+        stance_events_into(y, p, buf)
+        return buf[index]
+
+    fun.direction = direction
+    fun.terminal = terminal
+    return fun
+
+
+def _rhs(t, y, p):
+    out = np.empty(N_STATE)
+    stance_rhs_into(y, p, out)
+    return out
+
+
+def _reference(y0, p, settings, t_max, n_samples):
+    events = [_event(0, 1, True), _event(1, 1, False), _event(2, -1, True),
+              _event(3, 1, True), _event(4, 1, True)]
+    sol = solve_ivp(_rhs, (0.0, t_max), y0, method="DOP853", rtol=settings.rtol,
+                    atol=settings.atol, events=events, dense_output=True, args=(p,))
+    names = ("ok", None, "com_too_low", "trunk_forward_limit", "trunk_backward_limit")
+    status = "no_takeoff" if sol.status == 0 else ("step_size_underflow" if sol.status < 0 else "")
+    t_end = float(sol.t[-1])
+    y_end = sol.y[:, -1].copy()
+    if sol.status == 1:
+        for j in (0, 2, 3, 4):
+            if sol.t_events[j].size:
+                status = names[j]
+                t_end = float(sol.t_events[j][0])
+                y_end = sol.y_events[j][0].copy()
+    gx = sol.t_events[1][sol.t_events[1] <= t_end]
+    t_gx = float(gx[0]) if gx.size else math.nan
+    y_gx = sol.y_events[1][0].copy() if gx.size else np.full(N_STATE, np.nan)
+    times = np.linspace(0.0, t_end, n_samples) if n_samples else np.empty(0)
+    samples = sol.sol(times).T.copy() if times.size else np.empty((0, N_STATE))
+    if times.size:
+        samples[0] = y0
+        samples[-1] = y_end
+    return status, t_end, y_end, t_gx, y_gx, times, samples, int(sol.nfev)
+
+
+def integrate_stance(td_state: np.ndarray, p: np.ndarray, *, settings: SolverSettings,
+                     t_max: float, n_samples: int = 0) -> StanceResult:
+    """Integrate one stance from the touch-down state.
+
+    Parameters
+    ----------
+    td_state : array (6,)
+        ``(x, z, theta, xdot, zdot, thetadot)`` at touch-down (m, rad, m/s, rad/s).
+    p : array (14,)
+        Parameter vector (:func:`vprun.tslip.model.stance_param_vector`).
+    settings
+        Engine and tolerances.
+    t_max
+        Longest stance (s).
+    n_samples
+        Number of equally spaced samples from touch-down to the end (0: none).
+    """
+    y0 = np.zeros(N_STATE)
+    y0[:6] = np.asarray(td_state, dtype=float)[:6]
+    run = _fast if settings.engine == "fast" else _reference
+    status, t_end, y_end, t_gx, y_gx, times, samples, n_rhs = run(y0, p, settings, t_max, n_samples)
+    return StanceResult(status, t_end, y_end, t_gx, y_gx, times, samples, n_rhs)

@@ -1,0 +1,336 @@
+"""One step (apex -> flight -> stance -> flight -> apex), the apex return map, the base gait.
+
+A step ``i`` starts at apex ``i`` with the controller outputs ``theta_L`` (leg angle at
+touch-down) and ``theta_vp`` (VP angle) fixed for the whole step; the foot lands on the ground
+of step ``i`` (height ``z_ground``). Falls and solver failures are results (``StepResult.status``
+and ``reason``), never exceptions. Conventions: :mod:`vprun.tslip`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.optimize import least_squares
+
+from vprun.tslip.engine import SolverSettings, integrate_stance
+from vprun.tslip.kernels import N_STATE, _leg_and_grf
+from vprun.tslip.model import (
+    FallLimits,
+    TSLIPParams,
+    flight_state,
+    flight_theta_integral,
+    foot_position,
+    stance_param_vector,
+    touchdown_time,
+)
+
+__all__ = [
+    "APEX_STATE",
+    "StepResult",
+    "BaseGait",
+    "step",
+    "apex_return_map",
+    "trunk_excursion",
+    "solve_base_gait",
+]
+
+#: Apex state components passed between steps (x is carried for drawing only).
+APEX_STATE = ("x", "z", "theta", "xdot", "zdot", "thetadot")
+
+
+@dataclass(frozen=True)
+class StepResult:
+    """Everything one step produced (SI units; times relative to the step's start apex).
+
+    ``status`` is ``"ok"`` or ``"fall"`` / ``"solver_failure"``; ``reason`` names the cause
+    (``""`` when ok). States are ``(x, z, theta, xdot, zdot, thetadot)``.
+    """
+
+    status: str
+    reason: str
+    apex: np.ndarray
+    theta_l: float
+    r_vp: float
+    theta_vp: float
+    z_ground: float
+    t_flight_down: float = math.nan
+    touchdown: np.ndarray = field(default_factory=lambda: np.full(6, np.nan))
+    foot: tuple[float, float] = (math.nan, math.nan)
+    stance_time: float = math.nan
+    takeoff: np.ndarray = field(default_factory=lambda: np.full(6, np.nan))
+    t_flight_up: float = math.nan
+    next_apex: np.ndarray = field(default_factory=lambda: np.full(6, np.nan))
+    w_hip: float = math.nan
+    w_hip_pos: float = math.nan
+    w_damper: float = math.nan
+    theta_mean: float = math.nan
+    grf_x_zero_time: float = math.nan
+    grf_x_zero_state: np.ndarray = field(default_factory=lambda: np.full(6, np.nan))
+    sample_times: np.ndarray = field(default_factory=lambda: np.empty(0))
+    samples: np.ndarray = field(default_factory=lambda: np.empty((0, N_STATE)))
+    stance_params: np.ndarray = field(default_factory=lambda: np.empty(0))
+    n_rhs: int = 0
+
+    @property
+    def ok(self) -> bool:
+        return self.status == "ok"
+
+    @property
+    def step_time(self) -> float:
+        """Apex-to-apex duration (s)."""
+        return self.t_flight_down + self.stance_time + self.t_flight_up
+
+
+_SOLVER_FAILURES = {"step_size_underflow", "too_many_steps"}
+
+
+def step(apex: np.ndarray, *, params: TSLIPParams, theta_l: float, r_vp: float, theta_vp: float,
+         z_ground: float = 0.0, settings: SolverSettings | None = None,
+         limits: FallLimits | None = None, n_samples: int = 0) -> StepResult:
+    """Simulate one step from an apex state.
+
+    Parameters
+    ----------
+    apex : array (6,)
+        Apex state ``(x, z, theta, xdot, zdot, thetadot)`` (m, rad, m/s, rad/s); ``zdot`` is
+        normally 0.
+    params
+        Model parameters.
+    theta_l
+        Leg angle at touch-down (rad, from the ground, see :mod:`vprun.tslip`).
+    r_vp, theta_vp
+        VP radius (m) and angle (rad) in the CoM-centred gravity-aligned frame.
+    z_ground
+        Ground height of this step's contact (m).
+    settings
+        Solver settings (default: fast engine, 1e-12).
+    limits
+        Fall limits.
+    n_samples
+        Equally spaced stance samples to keep (0: none).
+
+    Returns
+    -------
+    StepResult
+    """
+    settings = settings or SolverSettings()
+    limits = limits or FallLimits()
+    apex = np.asarray(apex, dtype=float)
+    if apex.shape != (6,):
+        raise ValueError(f"apex must have shape (6,), got {apex.shape}")
+    base = dict(apex=apex.copy(), theta_l=float(theta_l), r_vp=float(r_vp),
+                theta_vp=float(theta_vp), z_ground=float(z_ground))
+    if not np.all(np.isfinite(apex)) or not math.isfinite(theta_l) or not math.isfinite(theta_vp):
+        return StepResult("solver_failure", "non_finite_state", **base)
+    if apex[1] - z_ground < limits.min_com_height_m:
+        return StepResult("fall", "com_too_low", **base)
+    if abs(apex[2]) > limits.max_trunk_angle_rad:
+        return StepResult("fall", "trunk_forward_limit" if apex[2] < 0 else "trunk_backward_limit",
+                          **base)
+    if not 0.0 < theta_l < math.pi:
+        return StepResult("fall", "impossible_leg_angle", **base)
+    t_td = touchdown_time(apex, theta_l, params=params, z_ground=z_ground)
+    if t_td is None:
+        return StepResult("fall", "leg_below_ground_at_apex", **base)
+    td = flight_state(apex, t_td, g=params.gravity_m_per_s2)
+    xf, zf = foot_position(td, theta_l, params=params)
+    p = stance_param_vector(params, r_vp=r_vp, theta_vp=theta_vp, x_foot=xf, z_foot=zf,
+                            limits=limits)
+    y0 = np.zeros(N_STATE)
+    y0[:6] = td
+    ll, ld, fa, gx, gz, tau, phid, uw = _leg_and_grf(y0, p)
+    base.update(t_flight_down=t_td, touchdown=td, foot=(xf, zf), stance_params=p)
+    if not ld < 0.0:
+        return StepResult("fall", "leg_not_compressing_at_touchdown", **base)
+    if not uw > 0.0:
+        return StepResult("fall", "grf_undefined", **base)
+    st = integrate_stance(td, p, settings=settings, t_max=limits.max_stance_time_s,
+                          n_samples=n_samples)
+    base.update(stance_time=st.duration_s, n_rhs=st.n_rhs, sample_times=st.sample_times_s,
+                samples=st.samples)
+    if st.status != "ok":
+        kind = "solver_failure" if st.status in _SOLVER_FAILURES else "fall"
+        return StepResult(kind, st.status, **base)
+    to = st.end_state[:6].copy()
+    base.update(takeoff=to, w_hip=float(st.end_state[6]), w_hip_pos=float(st.end_state[7]),
+                w_damper=float(st.end_state[8]), grf_x_zero_time=st.grf_x_zero_s,
+                grf_x_zero_state=st.grf_x_zero_state[:6].copy())
+    if not to[4] > 0.0:
+        return StepResult("fall", "no_apex_after_takeoff", **base)
+    t_up = to[4] / params.gravity_m_per_s2
+    nxt = flight_state(to, t_up, g=params.gravity_m_per_s2)
+    nxt[4] = 0.0  # exactly at apex
+    total = t_td + st.duration_s + t_up
+    theta_mean = (flight_theta_integral(apex, t_td) + float(st.end_state[9])
+                  + flight_theta_integral(to, t_up)) / total
+    base.update(t_flight_up=t_up, next_apex=nxt, theta_mean=theta_mean)
+    return StepResult("ok", "", **base)
+
+
+def apex_return_map(apex: np.ndarray, *, params: TSLIPParams, theta_l: float, r_vp: float,
+                    theta_vp: float, z_ground: float = 0.0,
+                    settings: SolverSettings | None = None,
+                    limits: FallLimits | None = None) -> tuple[np.ndarray, str]:
+    """Next apex state and the step's status (``"ok"`` or ``"<status>:<reason>"``)."""
+    res = step(apex, params=params, theta_l=theta_l, r_vp=r_vp, theta_vp=theta_vp,
+               z_ground=z_ground, settings=settings, limits=limits)
+    return res.next_apex, ("ok" if res.ok else f"{res.status}:{res.reason}")
+
+
+def trunk_excursion(res: StepResult) -> float:
+    """Trunk angular excursion in stance, ``max theta - min theta`` (rad).
+
+    Taken from the stance samples; each interior extreme is refined by the parabola through it
+    and its two neighbours (error O(dt^3)), so the value is smooth in the gait parameters.
+    """
+    th = res.samples[:, 2]
+    if th.size < 3:
+        raise ValueError("trunk_excursion needs a step simulated with n_samples >= 3")
+
+    def extreme(values, sign):
+        i = int(np.argmax(sign * values))
+        if 0 < i < values.size - 1:
+            a, b, c = values[i - 1], values[i], values[i + 1]
+            den = a - 2 * b + c
+            if den != 0.0:
+                return b - 0.125 * (a - c) ** 2 / den
+        return values[i]
+
+    return float(extreme(th, 1.0) - extreme(th, -1.0))
+
+
+@dataclass(frozen=True)
+class BaseGait:
+    """Periodic apex-to-apex gait (the paper's base gait).
+
+    Attributes
+    ----------
+    status
+        ``"ok"`` or ``"not_converged"`` / ``"fall"``.
+    reason
+        Why not ok (solver message), ``""`` when ok.
+    apex
+        Fixed-point apex state ``(x=0, z, theta, xdot, 0, thetadot)``.
+    theta_l, r_vp, theta_vp
+        Leg angle at touch-down (rad), VP radius (m) and angle (rad).
+    params
+        Model parameters (damping possibly tuned, see ``tuned``).
+    residual
+        Max-norm of ``P(apex) - apex`` over ``(z, theta, xdot, thetadot)``.
+    excursion
+        Trunk angular excursion in stance (rad).
+    tuned
+        Which quantities the solver adjusted.
+    step
+        The step from the fixed point (with stance samples).
+    """
+
+    status: str
+    reason: str
+    apex: np.ndarray
+    theta_l: float
+    r_vp: float
+    theta_vp: float
+    params: TSLIPParams
+    residual: float
+    excursion: float
+    tuned: tuple[str, ...]
+    step: StepResult | None
+
+
+def solve_base_gait(*, params: TSLIPParams, speed: float, r_vp: float, theta_vp: float,
+                    trunk_excursion_target: float, theta_l: float | None = None,
+                    guess: dict[str, float] | None = None,
+                    settings: SolverSettings | None = None, limits: FallLimits | None = None,
+                    n_samples: int = 101, xtol: float = 1e-14) -> BaseGait:
+    """Periodic gait at apex speed ``speed`` with the given trunk excursion.
+
+    The apex return map with the VP straight below the CoM conserves ``J thetadot - r_vp m
+    xdot``, so periodic gaits form a family; the trunk excursion picks one member. Unknowns
+    (``least_squares`` on the return-map residual, trust-region reflective, ``xtol``):
+
+    * ``theta_l is None``: apex height, trunk angle and rate, and the leg angle ``theta_l``
+      (damping from ``params``);
+    * ``theta_l`` given: apex height, trunk angle and rate, and the damping coefficient ``c``
+      (the leg angle is then an input, e.g. Table 2's 66 deg).
+
+    Parameters
+    ----------
+    params
+        Model parameters.
+    speed
+        Apex forward speed (m/s).
+    r_vp, theta_vp
+        VP radius (m) and angle (rad).
+    trunk_excursion_target
+        Stance trunk excursion (rad).
+    theta_l
+        Fixed leg angle (rad) or ``None`` (solved for).
+    guess
+        Start values: any of ``z``, ``theta``, ``thetadot``, ``theta_l``, ``c``.
+    settings, limits
+        Solver settings and fall limits.
+    n_samples
+        Stance samples (excursion and outputs).
+    xtol
+        Tolerance of the optimiser on the unknowns.
+
+    Returns
+    -------
+    BaseGait
+        With ``status != "ok"`` when the search fails (never raises for a failed search).
+    """
+    if speed <= 0 or r_vp < 0 or trunk_excursion_target <= 0:
+        raise ValueError("speed and trunk_excursion_target must be > 0 and r_vp >= 0")
+    g0 = {"z": 1.04, "theta": 0.0, "thetadot": 0.5, "theta_l": math.radians(66.0),
+          "c": params.damping_n_s_per_m2}
+    g0.update(guess or {})
+    tune_c = theta_l is not None
+    free = ("z", "theta", "thetadot", "c" if tune_c else "theta_l")
+    # scales: unknowns are solved in O(1) units
+    scale = {"z": 0.01, "theta": 0.01, "thetadot": 0.1, "theta_l": 0.01, "c": 100.0}
+    x0 = np.array([g0[k] / scale[k] for k in free])
+    fails: list[str] = []
+
+    def unpack(u):
+        vals = {k: float(v) * scale[k] for k, v in zip(free, u, strict=True)}
+        prm = params
+        if tune_c:
+            prm = TSLIPParams(**{**params.as_dict(), "damping_n_s_per_m2": max(vals["c"], 0.0)})
+        tl = theta_l if tune_c else vals["theta_l"]
+        apex = np.array([0.0, vals["z"], vals["theta"], speed, 0.0, vals["thetadot"]])
+        return prm, tl, apex
+
+    def residual(u):
+        prm, tl, apex = unpack(u)
+        res = step(apex, params=prm, theta_l=tl, r_vp=r_vp, theta_vp=theta_vp,
+                   settings=settings, limits=limits, n_samples=n_samples)
+        if not res.ok:
+            fails.append(res.reason)
+            return np.full(4, 1e3)
+        nxt = res.next_apex
+        return np.array([(nxt[1] - apex[1]) / 0.01, (nxt[3] - apex[3]) / 0.01,
+                         (nxt[2] - apex[2]) / 0.01,
+                         (trunk_excursion(res) - trunk_excursion_target) / 0.01])
+
+    try:
+        sol = least_squares(residual, x0, method="lm", xtol=xtol, ftol=1e-15, gtol=1e-15,
+                            max_nfev=400)
+        u = sol.x
+        message = sol.message
+    except (ValueError, FloatingPointError) as exc:  # pragma: no cover - defensive
+        u, message = x0, str(exc)
+    prm, tl, apex = unpack(u)
+    res = step(apex, params=prm, theta_l=tl, r_vp=r_vp, theta_vp=theta_vp, settings=settings,
+               limits=limits, n_samples=n_samples)
+    if not res.ok:
+        return BaseGait("fall", f"{res.reason} (search: {message})", apex, tl, r_vp, theta_vp,
+                        prm, math.inf, math.nan, free, res)
+    nxt = res.next_apex
+    resid = float(np.max(np.abs((nxt - apex)[[1, 2, 3, 5]])))
+    exc = trunk_excursion(res)
+    ok = resid < 1e-9 and abs(exc - trunk_excursion_target) < 1e-9
+    return BaseGait("ok" if ok else "not_converged", "" if ok else f"residual {resid:.3g}: {message}",
+                    apex, tl, r_vp, theta_vp, prm, resid, exc, free, res)

@@ -1,0 +1,15 @@
+"""One simulation figure (wildcard figure), PNG and PDF."""
+
+import xarray as xr
+
+from vprun.logs import script_logging
+from vprun.plotting import save_figure
+from vprun.tslip.figures import make_figure
+
+with script_logging(snakemake.log[0]):
+    data = {}
+    for key in ("base", "stepdown", "kvp_scan", "sweep"):
+        with xr.open_dataset(snakemake.input[key]) as ds:
+            data[key] = ds.load()
+    fig = make_figure(snakemake.params.figure, sim=snakemake.params.sim, **data)
+    save_figure(fig, [snakemake.output.png, snakemake.output.pdf])
