@@ -1,2 +1,90 @@
-# Stage: data (rules are added by the issue that builds this stage).
+# Stage: data. Where the contract dataset comes from (data.source), and the trial sheet.
+#   synthetic  rule generate_synthetic writes results/dataset/ (subjects.csv, trials.csv, one C3D per
+#              trial in a folder per subject, ground_truth.csv, ground_truth_subjects.csv)
+#   local      the folder data.local_path, checked against the data contract at parse time
+#   figshare   the rules of figshare.smk write results/dataset/ (completion target results/dataset/trials.csv)
+# Then rule trial_sheet validates subjects.csv and trials.csv against workflow/schemas/ and writes
+# results/data/trial_sheet.csv (drives the per-subject wildcards) and results/data/dataset_manifest.csv.
+#
+# Parse-time helpers for the other stages: SUBJECTS, TRIAL_SHEET, DATASET_DIR, DATA_MANIFEST.
+# For figshare the subjects are known only after the download: SUBJECTS is read from
+# results/dataset/subjects.csv when it exists, else it is empty. Run the data stage first
+# (snakemake -c2 results/data/trial_sheet.csv), then the whole workflow (see config/README.md).
+from pathlib import Path as _DataPath
+
+import pandas as _data_pd
+
+from vprun.io.dataset import DatasetError as _DatasetError
+from vprun.io.dataset import check_dataset as _check_dataset
+
+TRIAL_SHEET = "results/data/trial_sheet.csv"
 DATA_MANIFEST = "results/data/dataset_manifest.csv"
+DATA_SOURCE = config["data"]["source"]
+
+if DATA_SOURCE == "synthetic":
+    from vprun.synthetic.spec import SyntheticSettings as _SyntheticSettings
+    from vprun.synthetic.spec import trial_list as _synthetic_trial_list
+
+    DATASET_DIR = "results/dataset"
+    _SYNTHETIC_TRIALS = _synthetic_trial_list(_SyntheticSettings.from_config(config["synthetic"]))
+    SUBJECTS = sorted({row[0] for row in _SYNTHETIC_TRIALS})
+    DATASET_FILES = [f"{DATASET_DIR}/{row[3]}" for row in _SYNTHETIC_TRIALS]
+
+    rule generate_synthetic:
+        output:
+            subjects=f"{DATASET_DIR}/subjects.csv",
+            trials=f"{DATASET_DIR}/trials.csv",
+            truth=f"{DATASET_DIR}/ground_truth.csv",
+            truth_subjects=f"{DATASET_DIR}/ground_truth_subjects.csv",
+            c3d=DATASET_FILES,
+        params:
+            synthetic=config["synthetic"],
+        conda:
+            CONDA_ENV
+        log:
+            log_path("data/generate_synthetic"),
+        script:
+            "../scripts/data_generate_synthetic.py"
+
+    register_targets(f"{DATASET_DIR}/ground_truth.csv", f"{DATASET_DIR}/ground_truth_subjects.csv")
+
+elif DATA_SOURCE == "local":
+    DATASET_DIR = str(config["data"]["local_path"]).rstrip("/")
+    try:
+        _LOCAL_TABLES = _check_dataset(DATASET_DIR)
+    except _DatasetError as _exc:
+        raise WorkflowError(f"data.source is local, data.local_path = {DATASET_DIR!r}: {_exc}") from None
+    SUBJECTS = sorted(_LOCAL_TABLES.subjects["subject"])
+    DATASET_FILES = [f"{DATASET_DIR}/{f}" for f in _LOCAL_TABLES.trials["file"]]
+
+else:  # figshare: results/dataset/ comes from rule adapt_figshare (figshare.smk)
+    DATASET_DIR = "results/dataset"
+    _ADAPTED = _DataPath(DATASET_DIR)
+    SUBJECTS = (
+        sorted(_data_pd.read_csv(_ADAPTED / "subjects.csv", dtype={"subject": str})["subject"])
+        if (_ADAPTED / "subjects.csv").is_file() and (_ADAPTED / "trials.csv").is_file()
+        else []
+    )
+    DATASET_FILES = []
+
+
+rule trial_sheet:
+    input:
+        subjects=f"{DATASET_DIR}/subjects.csv",
+        trials=f"{DATASET_DIR}/trials.csv",
+        c3d=DATASET_FILES,
+    output:
+        sheet=TRIAL_SHEET,
+        manifest=DATA_MANIFEST,
+    params:
+        subjects_schema=workflow.source_path("../schemas/subjects.schema.yaml"),
+        trials_schema=workflow.source_path("../schemas/trials.schema.yaml"),
+    conda:
+        CONDA_ENV
+    log:
+        log_path("data/trial_sheet"),
+    script:
+        "../scripts/data_trial_sheet.py"
+
+
+register_targets(TRIAL_SHEET, DATA_MANIFEST)

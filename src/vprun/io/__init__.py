@@ -1,0 +1,1 @@
+"""Reading and acquiring trial data: contract C3D files, dataset folders, figshare downloads."""

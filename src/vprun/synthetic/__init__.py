@@ -1,0 +1,21 @@
+"""Embedded synthetic dataset: physically consistent running trials in the data-contract layout.
+
+See :mod:`vprun.synthetic.generate` (trials and dataset folder),
+:mod:`vprun.synthetic.dynamics` (CoM dynamics, VP force law, scatter shaping),
+:mod:`vprun.synthetic.figure` (marker figure) and :mod:`vprun.synthetic.spec`
+(settings, scales, subject truths).
+"""
+
+from vprun.synthetic.generate import SyntheticTrial, generate_dataset, generate_trial
+from vprun.synthetic.spec import SCALES, SubjectTruth, SyntheticSettings, draw_subjects, trial_list
+
+__all__ = [
+    "SCALES",
+    "SubjectTruth",
+    "SyntheticSettings",
+    "SyntheticTrial",
+    "draw_subjects",
+    "generate_dataset",
+    "generate_trial",
+    "trial_list",
+]
