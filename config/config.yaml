@@ -29,6 +29,8 @@ data:
     backoff_s: 1.0
     # Seconds to wait for a server answer before a request counts as failed.
     timeout_s: 60
+    # Files per page when listing a public article through the API (figshare allows up to 1000).
+    page_size: 100
     # Name of the adapter that converts the downloaded files into a contract folder.
     adapter: drama2020
 
@@ -39,14 +41,19 @@ synthetic:
   seed: 20200527
   # paper: 10 subjects x (V0 15, V10 15, C0 12, C10 8) trials; small: a fast subset for tests.
   scale: paper
-  # Standard deviation of white noise on each force-plate channel (N, N*mm scaled to N*m*1000).
+  # Standard deviation of white noise on each force channel Fx..Fz of both plates (N).
   plate_noise_n: 2.0
-  # Standard deviation of white noise on marker coordinates (m).
+  # Standard deviation of white noise on each moment channel Mx..Mz of both plates (N*m; stored in N*mm).
+  plate_moment_noise_nm: 0.2
+  # Standard deviation of marker jitter (m); the jitter leaves the Winter CoM of the markers unchanged.
   marker_noise_m: 0.0002
-  # Angular scatter (rad, s.d.) of GRF directions about the line to the VP (sets R^2 of the 90 % dataset).
-  grf_angle_scatter_rad: 0.035
-  # Peak of the impact transient added in the first ~10 % of stance (body weights).
+  # Target R^2 of the 90 % dataset that sets the GRF-direction scatter (each subject draws a value within
+  # +-0.02 of it); the R^2 of contract §6 of the noise-free lines comes out ~0.01-0.03 lower. 1.0 = no scatter.
+  r2_90_target: 0.90
+  # Peak of the impact transient in the first 5 % of stance (body weights); 0 = no impact.
   impact_peak_bw: 0.8
+  # Trial-to-trial s.d. of the model VP about the subject's VP (m), each coordinate.
+  trial_vp_sd_m: 0.008
 
 # ---------------------------------------------------------------------------
 # Preprocessing of each trial (experimental half).
@@ -56,12 +63,20 @@ preprocess:
   filter_order: 4
   # Marker cut-off (Hz). ~10-15 Hz keeps running kinematics (Winter 2009) and removes marker jitter.
   marker_cutoff_hz: 12.0
-  # Force cut-off (Hz). Running GRFs carry impact content up to ~50 Hz; lower cut-offs smear the impact peak.
-  force_cutoff_hz: 50.0
+  # Force (and CoP) cut-off (Hz). The touch-down impact transient carries content up to ~200 Hz, and it
+  # is what the 100 % dataset shows (the paper's R^2 of the 100 % dataset is below that of the 90 %);
+  # forces are not differentiated, so the filter only needs to remove plate noise near the 500 Hz
+  # Nyquist frequency. 50 Hz, common for gait kinetics, smears the impact into the 90 % window.
+  force_cutoff_hz: 300.0
   # Stance = longest run of samples with vertical GRF on the subject above this threshold (N).
   stance_threshold_n: 20.0
   # Longest marker gap (point frames) that is filled by cubic interpolation; a longer gap excludes the trial.
   max_gap_frames: 10
+  # Shortest run above the threshold that counts as a contact (s); a second such run on one plate
+  # (both feet on the plate) excludes the trial. Shorter runs are noise spikes.
+  min_contact_s: 0.03
+  # Identical consecutive samples at a force channel's extreme value that count as amplifier saturation.
+  saturation_run_samples: 5
 
 # ---------------------------------------------------------------------------
 # Per-stance analysis (experimental half).
@@ -108,11 +123,19 @@ simulation:
     theta_vp_deg: -180.0
     # Trunk angular excursion during stance that picks one gait out of the periodic family (deg).
     trunk_excursion_deg: 4.45
+    # What the base-gait search adjusts besides apex height, trunk angle and rate:
+    # leg_angle (damping fixed above; the leg angle comes out, 66.1 deg) or damping
+    # (leg angle fixed at leg_angle_deg, c comes out).
+    tune: leg_angle
+    # Leg angle at touch-down (deg), used only with tune: damping.
+    leg_angle_deg: 66.0
   controller:
-    # Gain of the VP-angle law theta_VP,i = theta_VP,i-1 + k_vp (theta_C_des - dtheta_C) (-).
-    k_vp: 0.5
-    # Which trunk measure enters the VP law: see config/README.md.
-    trunk_measure: mean_angle_last_step
+    # Gain of the VP-angle law theta_VP,i = theta_VP,i-1 + k_vp (theta_C_des - dtheta_C) (-);
+    # default = best setting of the k_vp scan (results/sim/kvp_scan.nc, attrs best_*).
+    k_vp: 0.125
+    # Which trunk measure enters the VP law (dtheta_C): mean_angle_last_step, apex_angle,
+    # apex_angle_change or mean_angle_change; see config/README.md.
+    trunk_measure: apex_angle_change
     # Leg-angle gains (k_xdot, k_xdot0 / k_xdot) per drop height, interpolated linearly in |dz|
     # between the appendix values (0.25, 0.5) at -0.10 m and (0.2, 0.3) at -0.40 m.
     k_xdot_at_10cm: 0.25
@@ -124,21 +147,51 @@ simulation:
     dz_m: [-0.10, -0.20, -0.30, -0.40]
     # Steps per simulated gait (after step -1).
     n_steps: 100
-    # Apex state within this relative tolerance of the fixed point counts as recovered.
-    recovery_rtol: 0.01
+    # Recovered = dimensionless apex state (z/l0, xdot/sqrt(g l0), theta/rad, thetadot/sqrt(g/l0))
+    # within this max-norm distance of the fixed point from that step on.
+    recovery_tol: 0.01
   solver:
     # Integrator tolerances (the paper's ode113 used 1e-12).
     rtol: 1.0e-12
     atol: 1.0e-12
+    # fast: numba-compiled DOP853; reference: scipy solve_ivp DOP853 with a pure-Python RHS.
+    engine: fast
+  # When a simulated runner counts as fallen (a fall is a result, not an error).
+  falls:
+    # CoM height above the current ground below which the runner has fallen (m).
+    min_com_height_m: 0.5
+    # Largest trunk angle magnitude from the vertical (deg).
+    max_trunk_angle_deg: 60.0
+    # A stance longer than this has no take-off (s).
+    max_stance_time_s: 1.0
   # Samples per stance of the stored time series.
   n_normalised: 101
-  # k_vp values scanned to choose the controller default.
-  k_vp_scan: [0.1, 0.2, 0.3, 0.5, 0.7, 1.0]
+  # Scan of the VP controller over the step-down heights, to choose the controller default.
+  k_vp_scan:
+    # VP gains scanned (-).
+    k_vp: [0.0, 0.025, 0.05, 0.075, 0.1, 0.125, 0.15, 0.2, 0.3]
+    # Readings of dtheta_C scanned.
+    trunk_measures: [mean_angle_last_step, apex_angle, apex_angle_change, mean_angle_change]
+    # A drop recovered within this many steps counts for the paper's "within about 15 steps".
+    within_steps: 20
   # General sweep: each list expands into grid points; chunks of chunk_size points are one job each.
   sweep:
-    dz_m: [-0.10, -0.20]
-    r_vp_m: [0.30]
+    # Drop heights (m).
+    dz_m: [-0.05, -0.10, -0.15, -0.20, -0.25, -0.30, -0.35, -0.40]
+    # VP radii below the CoM (m).
+    r_vp_m: [0.20, 0.30, 0.40]
+    # VP angles (deg).
     theta_vp_deg: [-180.0]
+    # Base-gait speeds (m/s).
     speed_m_per_s: [5.0]
-    k_vp: [0.5]
+    # VP gains (-).
+    k_vp: [0.05, 0.125]
+    # Grid points per job (Snakemake's per-job start-up is about a second).
     chunk_size: 50
+
+# ---------------------------------------------------------------------------
+# Experiment vs. model (paper section 4.3, appendix figures A4-A6).
+compare:
+  # Simulated step-down height (m) whose steps -1, 0, 1 are set beside the experiment's step 0
+  # (V0, V10, C10); the paper uses the -10 cm drop. Must be one of simulation.stepdown.dz_m.
+  dz_m: -0.10

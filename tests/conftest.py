@@ -62,3 +62,19 @@ def root() -> Path:
 @pytest.fixture()
 def default_config() -> dict:
     return yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+
+
+SMALL = "tests/configs/small.yaml"
+
+
+def small_configs(*extra: str) -> list[str]:
+    """``--configfile`` arguments of the small test config (merged over the default)."""
+    return ["--configfile", "config/config.yaml", SMALL, *extra]
+
+
+@pytest.fixture(scope="session")
+def small_build(tmp_path_factory) -> Path:
+    """A complete build of the small config in a temporary copy of the project (once per session)."""
+    work = copy_project(tmp_path_factory.mktemp("build1") / "proj")
+    run_snakemake(work, "-c2", "--workflow-profile", "workflow/profiles/default", *small_configs(), timeout=1800)
+    return work

@@ -14,7 +14,7 @@ import time
 
 import pytest
 from conftest import BIN, SNAKEMAKE, copy_project, run_snakemake
-from test_workflow import _configs
+from conftest import small_configs as _configs
 
 PROFILE = ["--workflow-profile", "workflow/profiles/default"]
 

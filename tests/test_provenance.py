@@ -108,3 +108,12 @@ def test_inspect_clear_error_for_missing_and_broken_files(tmp_path, capsys):
     (tmp_path / "broken.nc").write_bytes(b"not a netcdf file")
     assert main(["inspect", str(tmp_path / "broken.nc")]) == 2
     assert "not a readable NetCDF file" in capsys.readouterr().err
+
+
+def test_atomic_outputs_get_the_usual_file_mode(tmp_path):
+    import os
+
+    write_csv(pd.DataFrame({"a": [1]}), tmp_path / "t.csv")
+    umask = os.umask(0)
+    os.umask(umask)
+    assert (tmp_path / "t.csv").stat().st_mode & 0o777 == 0o666 & ~umask

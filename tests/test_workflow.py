@@ -14,12 +14,7 @@ from pathlib import Path
 
 import pytest
 from conftest import ROOT, copy_project, run_snakemake
-
-SMALL = "tests/configs/small.yaml"
-
-
-def _configs(*extra: str) -> list[str]:
-    return ["--configfile", "config/config.yaml", SMALL, *extra]
+from conftest import small_configs as _configs
 
 
 def test_lint_is_clean(tmp_path):
@@ -64,14 +59,6 @@ def test_dry_run_of_default_config_lists_the_whole_dag(tmp_path):
     # one preprocessing job per subject of the paper-scale dataset, one step-down job per drop
     assert jobs["simulate_stepdown"] == 4, jobs
     assert jobs.get("preprocess_subject") == 10, jobs
-
-
-@pytest.fixture(scope="session")
-def small_build(tmp_path_factory) -> Path:
-    """A complete build of the small config in a temporary copy of the project."""
-    work = copy_project(tmp_path_factory.mktemp("build1") / "proj")
-    run_snakemake(work, "-c2", *_configs(), timeout=1500)
-    return work
 
 
 @pytest.mark.integration

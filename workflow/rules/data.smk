@@ -73,12 +73,13 @@ rule trial_sheet:
         subjects=f"{DATASET_DIR}/subjects.csv",
         trials=f"{DATASET_DIR}/trials.csv",
         c3d=DATASET_FILES,
+        # The schemas are inputs (not params): a path from workflow.source_path() may point
+        # into Snakemake's source cache and change between invocations.
+        subjects_schema="workflow/schemas/subjects.schema.yaml",
+        trials_schema="workflow/schemas/trials.schema.yaml",
     output:
         sheet=TRIAL_SHEET,
         manifest=DATA_MANIFEST,
-    params:
-        subjects_schema=workflow.source_path("../schemas/subjects.schema.yaml"),
-        trials_schema=workflow.source_path("../schemas/trials.schema.yaml"),
     conda:
         CONDA_ENV
     log:

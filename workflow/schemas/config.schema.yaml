@@ -27,10 +27,11 @@ properties:
           download_url: {type: string, pattern: "^https?://", description: Base URL of figshare's file downloads., default: "https://figshare.com/ndownloader/files"}
           article_id: {type: [integer, "null"], minimum: 1, description: Public figshare article id., default: null}
           private_link: {type: [string, "null"], pattern: "^[0-9a-f]+$", description: Token of a private share link., default: null}
-          registry: {type: string, description: CSV registry of file ids, names and md5 sums for a private link.}
+          registry: {type: string, minLength: 1, description: CSV registry of file ids, names and md5 sums for a private link., default: data/figshare_registry.csv}
           retries: {type: integer, minimum: 1, maximum: 20, description: Attempts per request., default: 4}
           backoff_s: {type: number, minimum: 0, maximum: 600, description: First backoff delay in seconds., default: 1.0}
           timeout_s: {type: number, exclusiveMinimum: 0, maximum: 3600, description: Request timeout in seconds., default: 60}
+          page_size: {type: integer, minimum: 1, maximum: 1000, description: Files per page of the API listing., default: 100}
           adapter: {type: string, enum: [drama2020], description: Adapter converting the download into a contract folder., default: drama2020}
     if:
       properties: {source: {const: local}}
@@ -45,19 +46,23 @@ properties:
     properties:
       seed: {type: integer, minimum: 0, description: Seed of the generator., default: 20200527}
       scale: {enum: [paper, small], description: "paper: 10 subjects x 50 trials; small: a fast subset.", default: paper}
-      plate_noise_n: {type: number, minimum: 0, maximum: 100, description: S.d. of plate channel noise (N)., default: 2.0}
-      marker_noise_m: {type: number, minimum: 0, maximum: 0.01, description: S.d. of marker noise (m)., default: 0.0002}
-      grf_angle_scatter_rad: {type: number, minimum: 0, maximum: 0.5, description: S.d. of GRF direction scatter (rad)., default: 0.035}
+      plate_noise_n: {type: number, minimum: 0, maximum: 100, description: S.d. of white noise on each force channel (N)., default: 2.0}
+      plate_moment_noise_nm: {type: number, minimum: 0, maximum: 50, description: S.d. of white noise on each moment channel (N m)., default: 0.2}
+      marker_noise_m: {type: number, minimum: 0, maximum: 0.01, description: S.d. of marker jitter with zero Winter-weighted mean (m)., default: 0.0002}
+      r2_90_target: {type: number, minimum: 0.5, maximum: 1, description: "Target R^2 of the noise-free 90 % lines that sets the GRF-direction scatter (1 = no scatter).", default: 0.90}
       impact_peak_bw: {type: number, minimum: 0, maximum: 5, description: Peak of the impact transient (BW)., default: 0.8}
+      trial_vp_sd_m: {type: number, minimum: 0, maximum: 0.1, description: Trial-to-trial s.d. of the model VP about the subject VP (m)., default: 0.008}
   preprocess:
     type: object
     additionalProperties: false
     properties:
       filter_order: {type: integer, minimum: 1, maximum: 8, description: Butterworth order of one pass., default: 4}
       marker_cutoff_hz: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 125, description: Marker low-pass cut-off (Hz) below the 125 Hz Nyquist frequency., default: 12.0}
-      force_cutoff_hz: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 500, description: Force low-pass cut-off (Hz) below the 500 Hz Nyquist frequency., default: 50.0}
+      force_cutoff_hz: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 500, description: Force and CoP low-pass cut-off (Hz) below the 500 Hz Nyquist frequency., default: 300.0}
       stance_threshold_n: {type: number, exclusiveMinimum: 0, maximum: 500, description: Vertical GRF threshold for stance (N)., default: 20.0}
       max_gap_frames: {type: integer, minimum: 0, maximum: 250, description: Longest marker gap that is filled (frames)., default: 10}
+      min_contact_s: {type: number, minimum: 0, maximum: 0.5, description: Shortest run above threshold that counts as a contact (s)., default: 0.03}
+      saturation_run_samples: {type: integer, minimum: 2, maximum: 1000, description: Identical consecutive extreme samples that count as saturation., default: 5}
   analysis:
     type: object
     additionalProperties: false
@@ -100,12 +105,14 @@ properties:
           r_vp_m: {type: number, minimum: 0, maximum: 2, description: VP radius (m)., default: 0.3}
           theta_vp_deg: {type: number, minimum: -360, maximum: 360, description: VP angle (deg)., default: -180.0}
           trunk_excursion_deg: {type: number, exclusiveMinimum: 0, maximum: 45, description: Trunk excursion in stance (deg)., default: 4.45}
+          tune: {enum: [leg_angle, damping], description: "Quantity the base-gait search adjusts besides the apex state.", default: leg_angle}
+          leg_angle_deg: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 180, description: Leg angle at touch-down for tune damping (deg)., default: 66.0}
       controller:
         type: object
         additionalProperties: false
         properties:
-          k_vp: {type: number, minimum: 0, maximum: 10, description: VP-angle gain., default: 0.5}
-          trunk_measure: {enum: [mean_angle_last_step, apex_angle_change, apex_angle], description: Trunk measure in the VP law., default: mean_angle_last_step}
+          k_vp: {type: number, minimum: -10, maximum: 10, description: VP-angle gain., default: 0.125}
+          trunk_measure: {enum: [mean_angle_last_step, apex_angle_change, apex_angle, mean_angle_change], description: Trunk measure in the VP law., default: apex_angle_change}
           k_xdot_at_10cm: {type: number, minimum: 0, maximum: 2, default: 0.25, description: Leg-angle gain at -0.10 m.}
           k_xdot0_ratio_at_10cm: {type: number, minimum: 0, maximum: 2, default: 0.5, description: k_xdot0 / k_xdot at -0.10 m.}
           k_xdot_at_40cm: {type: number, minimum: 0, maximum: 2, default: 0.2, description: Leg-angle gain at -0.40 m.}
@@ -121,20 +128,29 @@ properties:
             items: {type: number, minimum: -0.6, maximum: 0}
             description: Step-down heights (m).
           n_steps: {type: integer, minimum: 2, maximum: 1000, description: Steps per gait., default: 100}
-          recovery_rtol: {type: number, exclusiveMinimum: 0, maximum: 0.5, description: Recovery tolerance., default: 0.01}
+          recovery_tol: {type: number, exclusiveMinimum: 0, maximum: 0.5, description: Dimensionless apex distance counted as recovered., default: 0.01}
       solver:
         type: object
         additionalProperties: false
         properties:
           rtol: {type: number, exclusiveMinimum: 0, maximum: 0.001, description: Relative tolerance., default: 1.0e-12}
           atol: {type: number, exclusiveMinimum: 0, maximum: 0.001, description: Absolute tolerance., default: 1.0e-12}
+          engine: {enum: [fast, reference], description: Stance integrator (numba DOP853 or scipy solve_ivp)., default: fast}
+      falls:
+        type: object
+        additionalProperties: false
+        properties:
+          min_com_height_m: {type: number, exclusiveMinimum: 0, maximum: 2, description: Lowest CoM height above ground before a fall (m)., default: 0.5}
+          max_trunk_angle_deg: {type: number, exclusiveMinimum: 0, maximum: 180, description: Largest trunk angle before a fall (deg)., default: 60.0}
+          max_stance_time_s: {type: number, exclusiveMinimum: 0, maximum: 10, description: Longest stance before no-take-off (s)., default: 1.0}
       n_normalised: {type: integer, minimum: 11, maximum: 1001, description: Samples per stored stance., default: 101}
       k_vp_scan:
-        type: array
-        minItems: 1
-        uniqueItems: true
-        items: {type: number, minimum: 0, maximum: 10}
-        description: k_vp values scanned.
+        type: object
+        additionalProperties: false
+        properties:
+          k_vp: {type: array, minItems: 1, uniqueItems: true, items: {type: number, minimum: -10, maximum: 10}, description: VP gains scanned.}
+          trunk_measures: {type: array, minItems: 1, uniqueItems: true, items: {enum: [mean_angle_last_step, apex_angle_change, apex_angle, mean_angle_change]}, description: Readings of dtheta_C scanned.}
+          within_steps: {type: integer, minimum: 1, maximum: 1000, description: Recovery within this many steps counts as the paper's claim., default: 20}
       sweep:
         type: object
         additionalProperties: false
@@ -143,5 +159,12 @@ properties:
           r_vp_m: {type: array, minItems: 1, uniqueItems: true, items: {type: number, minimum: 0, maximum: 2}, description: Swept VP radii (m).}
           theta_vp_deg: {type: array, minItems: 1, uniqueItems: true, items: {type: number, minimum: -360, maximum: 360}, description: Swept VP angles (deg).}
           speed_m_per_s: {type: array, minItems: 1, uniqueItems: true, items: {type: number, exclusiveMinimum: 0, maximum: 15}, description: Swept speeds (m/s).}
-          k_vp: {type: array, minItems: 1, uniqueItems: true, items: {type: number, minimum: 0, maximum: 10}, description: Swept VP gains.}
+          k_vp: {type: array, minItems: 1, uniqueItems: true, items: {type: number, minimum: -10, maximum: 10}, description: Swept VP gains.}
           chunk_size: {type: integer, minimum: 1, maximum: 100000, description: Grid points per job., default: 50}
+  compare:
+    type: object
+    additionalProperties: false
+    description: Experiment vs. model comparison (figures results/figures/compare_*, table results/tables/exp_vs_model).
+    default: {dz_m: -0.10}
+    properties:
+      dz_m: {type: number, minimum: -0.6, exclusiveMaximum: 0, description: "Simulated step-down height compared with the experiment's 10 cm drop (m); must be one of simulation.stepdown.dz_m.", default: -0.10}

@@ -12,8 +12,8 @@ with script_logging(snakemake.log[0]):
     # The dataset folder as the workflow names it (relative to the project root, or absolute for local).
     folder = Path(snakemake.input.trials).parent
     tables = check_dataset(folder, require_files=False)
-    validate_tables(tables, subjects_schema=snakemake.params.subjects_schema,
-                    trials_schema=snakemake.params.trials_schema)
+    validate_tables(tables, subjects_schema=snakemake.input.subjects_schema,
+                    trials_schema=snakemake.input.trials_schema)
     sheet = trial_sheet(tables, folder_as=folder)
     write_csv(sheet, snakemake.output.sheet)
     manifest = dataset_manifest(folder)

@@ -278,6 +278,8 @@ def _check_complete(path: Path) -> None:
         if len(head) < 512:
             raise TrialFileError(f"{path}: truncated C3D file ({len(head)} bytes, no complete header)")
         param_block = head[0]
+        if param_block < 2:
+            raise TrialFileError(f"{path}: not a C3D file (parameter section pointer {param_block})")
         fh.seek((param_block - 1) * 512)
         param_head = fh.read(4)
     if len(param_head) < 4 or head[1] != 0x50:
@@ -294,6 +296,70 @@ def _check_complete(path: Path) -> None:
     size = path.stat().st_size
     if size < expected:
         raise TrialFileError(f"{path}: truncated C3D file ({size} bytes, the header promises {expected})")
+
+
+_PARAM_TYPE_BYTES = {-1: 1, 1: 1, 2: 2, 4: 4}
+
+
+def _int8(byte: int) -> int:
+    """A byte read as a signed 8-bit integer."""
+    return byte - 256 if byte > 127 else byte
+
+
+def _check_parameter_section(path: Path) -> None:
+    """Walk the C3D parameter section and refuse a structurally broken one.
+
+    ezc3d 1.7.2 trusts the record offsets and dimensions of the parameter
+    section: some corruptions there make it loop for ever or allocate
+    gigabytes instead of raising. This walk checks, before ezc3d sees the
+    file, that every record lies inside the section, moves forward, has a
+    printable name, a known data type and data that fit before the next record.
+    """
+    with open(path, "rb") as fh:
+        head = fh.read(512)
+        fh.seek((head[0] - 1) * 512)
+        section_head = fh.read(4)
+        n_blocks, processor = section_head[2], section_head[3]
+        if processor not in (84, 85, 86):
+            raise TrialFileError(f"{path}: corrupt C3D parameter section (processor type {processor})")
+        fh.seek((head[0] - 1) * 512)
+        section = fh.read(max(n_blocks, 1) * 512)
+    if len(section) < n_blocks * 512 or n_blocks == 0:
+        raise TrialFileError(f"{path}: truncated C3D parameter section")
+    order = ">" if processor == 86 else "<"
+    end = len(section)
+    pos = 4
+    n_records = 0
+    while pos + 2 <= end:
+        n_chars = _int8(section[pos])
+        if n_chars == 0:
+            return
+        rec_id = _int8(section[pos + 1])
+        name = section[pos + 2 : pos + 2 + abs(n_chars)]
+        field = pos + 2 + abs(n_chars)
+        if field + 2 > end or not all(32 < b < 127 for b in name) or rec_id == 0:
+            raise TrialFileError(f"{path}: corrupt C3D parameter section (bad record at byte {pos})")
+        offset = int(np.frombuffer(section[field : field + 2], dtype=f"{order}i2")[0])
+        nxt = field + offset if offset else end
+        if offset < 0 or nxt > end or (offset and offset < 2):
+            raise TrialFileError(f"{path}: corrupt C3D parameter section (record offset {offset} at byte {field})")
+        if rec_id > 0:  # a parameter: type, dimensions, data, description
+            body = field + 2
+            if body + 2 > nxt:
+                raise TrialFileError(f"{path}: corrupt C3D parameter section (short parameter at byte {pos})")
+            kind, n_dims = _int8(section[body]), section[body + 1]
+            if kind not in _PARAM_TYPE_BYTES or n_dims > 7:
+                raise TrialFileError(f"{path}: corrupt C3D parameter section (type {kind}, {n_dims} dims)")
+            dims = section[body + 2 : body + 2 + n_dims]
+            size = _PARAM_TYPE_BYTES[kind] * int(np.prod([int(d) for d in dims])) if n_dims else _PARAM_TYPE_BYTES[kind]
+            if body + 2 + n_dims + size > nxt:
+                raise TrialFileError(f"{path}: corrupt C3D parameter section (data overrun at byte {pos})")
+        n_records += 1
+        if not offset:
+            return
+        pos = nxt
+    if n_records == 0:
+        raise TrialFileError(f"{path}: corrupt C3D parameter section (no records)")
 
 
 def read_trial(path: str | os.PathLike[str], /, *, max_gap_frames: int | None = None) -> xr.Dataset:
@@ -339,6 +405,7 @@ def read_trial(path: str | os.PathLike[str], /, *, max_gap_frames: int | None = 
     if not p.is_file():
         raise TrialFileError(f"{p}: trial file not found")
     _check_complete(p)
+    _check_parameter_section(p)
     try:
         c = ezc3d.c3d(str(p), extract_forceplat_data=True)
     except Exception as exc:  # ezc3d raises RuntimeError/IOError/... for corrupt files

@@ -1,0 +1,106 @@
+"""Benchmark: the experimental half on the existing dataset with ``snakemake -c2`` (target <= 60 s wall).
+
+Run from the project root after the dataset exists (e.g. after ``snakemake -c2 results/data/trial_sheet.csv``)::
+
+    .venv/bin/python benchmarks/bench_experiment.py [--configfile extra.yaml] [--cores 2]
+
+It reruns every experiment rule (preprocessing per subject, per-stance analysis,
+aggregation, statistics, Table 1 and the three figures) with ``--forcerun`` and
+writes the wall time to ``results/benchmarks/experiment.json``. It refuses to
+run when anything other than experiment rules would be scheduled (the data
+would be regenerated and timed too).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import re
+import resource
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pandas as pd
+
+ROOT = Path(__file__).resolve().parents[1]
+SNAKEMAKE = str(Path(sys.executable).parent / "snakemake")
+TARGETS = [
+    "results/tables/table1_vp_statistics.csv",
+    "results/exp/stats_vp_ttest_vs_zero.csv",
+    "results/exp/trial_counts.csv",
+    "results/figures/exp_grf_vectors.png",
+    "results/figures/exp_vp_by_condition.png",
+    "results/figures/exp_grf_mean.png",
+]
+EXP_RULES = ["exp_preprocess", "exp_virtual_point", "exp_stats", "exp_table1",
+             "exp_fig_grf_vectors", "exp_fig_vp_by_condition", "exp_fig_grf_mean"]
+
+
+def _snakemake(args, *, check=True):
+    env = dict(os.environ, PATH=f"{Path(sys.executable).parent}{os.pathsep}{os.environ.get('PATH', '')}")
+    return subprocess.run([SNAKEMAKE, *args], cwd=ROOT, env=env, capture_output=True, text=True, check=check)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--cores", type=int, default=2)
+    ap.add_argument("--configfile", nargs="*", default=[])
+    ap.add_argument("--target-s", type=float, default=60.0)
+    args = ap.parse_args(argv)
+    cfg = ["--configfile", "config/config.yaml", *args.configfile] if args.configfile else []
+    # Only modification times decide about the data stage (the experiment rules are forced anyway), so a
+    # provenance trigger of an upstream rule cannot sneak its work into the timing.
+    common = [*cfg, "--rerun-triggers", "mtime", "--forcerun", *EXP_RULES, "--cores", str(args.cores), "--",
+              *TARGETS]
+    dry = _snakemake(["-n", *common], check=False)
+    scheduled = set(re.findall(r"^rule (\w+):", dry.stdout, re.M)) | set(
+        re.findall(r"^\s*(\w+)\s+\d+\s*$", dry.stdout.split("Job stats:")[-1], re.M))
+    scheduled -= {"job", "total"}
+    other = sorted(r for r in scheduled if r not in EXP_RULES)
+    if dry.returncode != 0 or other:
+        print(f"refusing to benchmark: dry-run failed or would also run {other}; "
+              "build the dataset first.\n" + dry.stdout[-2000:] + dry.stderr[-2000:], file=sys.stderr)
+        return 2
+    load_before = os.getloadavg()[0]
+    cpu0 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t0 = time.perf_counter()
+    run = _snakemake(common, check=False)
+    wall = time.perf_counter() - t0
+    cpu1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    # CPU seconds of snakemake and all its jobs: on a machine shared with other work the wall time
+    # grows, this does not; cpu_s / cores bounds the wall time on an otherwise idle machine from below.
+    cpu = (cpu1.ru_utime - cpu0.ru_utime) + (cpu1.ru_stime - cpu0.ru_stime)
+    if run.returncode != 0:
+        print(run.stdout[-3000:] + run.stderr[-3000:], file=sys.stderr)
+        return 1
+    sheet = pd.read_csv(ROOT / "results/data/trial_sheet.csv")
+    record = {
+        "benchmark": "experimental half (exp_* rules, forced rerun)",
+        "cores": args.cores,
+        "wall_s": round(wall, 2),
+        "cpu_s": round(cpu, 2),
+        "load_average_1min_before": round(load_before, 2),
+        "target_s": args.target_s,
+        "within_target": wall <= args.target_s,
+        "n_subjects": int(sheet["subject"].nunique()),
+        "n_trials": int(len(sheet)),
+        "python": platform.python_version(),
+        "machine": platform.machine(),
+        "cpu_count": os.cpu_count(),
+    }
+    out = ROOT / "results/benchmarks/experiment.json"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    sys.path.insert(0, str(ROOT / "src"))
+    from vprun.outputs import write_json
+
+    write_json(record, out)
+    print(json.dumps(record, indent=2))
+    return 0 if record["within_target"] else 3
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,312 @@
+"""Per-subject stages: preprocessing of all trials into one dataset, and the per-stance analysis.
+
+``preprocess_subject`` turns the trial-sheet rows of one subject into an
+``xarray.Dataset`` with a ``trial`` dimension (written to
+``results/exp/preprocessed/{subject}.nc``) plus a table of excluded trials.
+``analyse_subject`` reads that dataset back and returns the trial-level
+per-stance table, the per-condition VP/R^2 table and per-condition medians.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+import pandas as pd
+import xarray as xr
+
+from vprun.experiment.errors import DegenerateLinesError, TrialUnusableError
+from vprun.experiment.stance_analysis import (
+    DATASETS,
+    AnalysisSettings,
+    stance_quantities,
+    stance_vp,
+)
+from vprun.experiment.trial import (
+    STEPS,
+    PreprocessSettings,
+    StepSeries,
+    TrialSeries,
+    preprocess_trial,
+)
+from vprun.experiment.virtual_point import r_squared
+
+__all__ = [
+    "EXCLUSION_COLUMNS", "VP_COLUMNS", "GAIT_VARIABLES", "NO_VP_CONDITIONS", "VP_CONDITIONS",
+    "preprocess_subject", "subject_dataset", "analyse_subject", "steps_from_dataset",
+]
+
+EXCLUSION_COLUMNS = ["subject", "condition", "trial", "file", "reason"]
+VP_COLUMNS = ["subject", "condition", "step", "dataset", "vp_x_m", "vp_z_m", "r2", "n_trials"]
+#: C0: plate 2 sits under a block, its CoP is not the foot's: no VP (paper, contract §5).
+NO_VP_CONDITIONS = ("C0",)
+VP_CONDITIONS = ("V0", "V10", "C10")
+CONDITION_ORDER = ("V0", "V10", "C0", "C10")
+GAIT_VARIABLES = (
+    "impulse_brake_x_norm", "impulse_brake_z_norm", "impulse_prop_x_norm", "impulse_prop_z_norm",
+    "stance_time_s", "speed_m_per_s", "duty_factor", "com_height_td_m", "stance_leg_length_m",
+)
+
+_NORMALISED_META = {
+    "com_height_m": ("m", "CoM height above the plate surface over normalised stance"),
+    "com_vx_m_per_s": ("m s-1", "horizontal CoM velocity over normalised stance"),
+    "com_vz_m_per_s": ("m s-1", "vertical CoM velocity over normalised stance"),
+    "trunk_angle_rad": ("rad", "trunk angle gamma (L5->C7 from vertical, forward lean negative)"),
+    "grf_x_bw": ("1", "horizontal GRF on the subject in body weights"),
+    "grf_z_bw": ("1", "vertical GRF on the subject in body weights"),
+    "kinetic_energy_j": ("J", "CoM kinetic energy 0.5 m |v|^2"),
+    "potential_energy_j": ("J", "CoM potential energy m g (height above the plate surface)"),
+}
+_RAW_META = {
+    "time_s": ("s", "analog sample time of the stance sample"),
+    "grf_x_n": ("N", "filtered horizontal GRF on the subject"),
+    "grf_z_n": ("N", "filtered vertical GRF on the subject"),
+    "grf_unfiltered_x_n": ("N", "unfiltered horizontal GRF on the subject (impulses)"),
+    "grf_unfiltered_z_n": ("N", "unfiltered vertical GRF on the subject (impulses)"),
+    "cop_rel_x_m": ("m", "CoP minus CoM, x (gravity-aligned CoM frame)"),
+    "cop_rel_z_m": ("m", "CoP minus CoM, z (gravity-aligned CoM frame)"),
+    "com_vx_m_per_s": ("m s-1", "horizontal CoM velocity at the stance sample"),
+    "com_vz_m_per_s": ("m s-1", "vertical CoM velocity at the stance sample"),
+}
+
+
+def _read_error_types() -> tuple[type[BaseException], ...]:
+    try:
+        from vprun.io.c3d import TrialFileError
+    except ImportError:  # pragma: no cover - reader not installed
+        return (TrialUnusableError,)
+    return (TrialFileError, TrialUnusableError)
+
+
+def preprocess_subject(rows: pd.DataFrame, /, *, settings: PreprocessSettings,
+                       reader: Callable[[str], xr.Dataset] | None = None):
+    """Read and preprocess every listed trial of one subject.
+
+    Parameters
+    ----------
+    rows : pandas.DataFrame
+        Trial-sheet rows of one subject (``subject, condition, trial, path,
+        mass_kg, leg_length_m, file_exists``).
+    settings : PreprocessSettings
+    reader : callable, optional
+        ``path -> xarray.Dataset``; default :func:`vprun.io.c3d.read_trial`.
+
+    Returns
+    -------
+    dataset : xarray.Dataset
+        See :func:`subject_dataset`.
+    excluded : pandas.DataFrame
+        ``subject, condition, trial, file, reason`` of every unusable trial.
+    """
+    needed = {"subject", "condition", "trial", "path", "mass_kg", "leg_length_m"}
+    missing = needed - set(rows.columns)
+    if missing:
+        raise ValueError(f"trial sheet lacks columns: {', '.join(sorted(missing))}")
+    subjects = rows["subject"].unique()
+    if len(subjects) != 1:
+        raise ValueError(f"rows must belong to one subject, got {list(subjects)}")
+    if reader is None:
+        from vprun.io.c3d import read_trial as reader
+    errors = _read_error_types()
+    kept: list[tuple[dict, TrialSeries]] = []
+    excluded = []
+    for row in rows.sort_values(["condition", "trial"], key=_condition_key).to_dict("records"):
+        meta = {k: row[k] for k in ("subject", "condition", "trial")} | {"file": row["path"]}
+        if "file_exists" in row and not _truthy(row["file_exists"]):
+            excluded.append(meta | {"reason": "file listed in trials.csv does not exist"})
+            continue
+        try:
+            ds = reader(row["path"])
+            file_condition = ds.attrs.get("condition")
+            if file_condition not in (None, "", row["condition"]):
+                raise TrialUnusableError(
+                    f"condition in the file ({file_condition}) differs from trials.csv ({row['condition']})")
+            series = preprocess_trial(ds, settings=settings, mass_kg=float(row["mass_kg"]))
+        except errors as exc:
+            excluded.append(meta | {"reason": getattr(exc, "reason", None) or str(exc)})
+            continue
+        kept.append((meta | {"mass_kg": float(row["mass_kg"]), "leg_length_m": float(row["leg_length_m"])},
+                     series))
+    return subject_dataset(kept, subject=str(subjects[0]), settings=settings), \
+        pd.DataFrame(excluded, columns=EXCLUSION_COLUMNS)
+
+
+def _truthy(value) -> bool:
+    if isinstance(value, str):
+        return value.strip().lower() in ("true", "1", "yes")
+    return bool(value)
+
+
+def _condition_key(col: pd.Series) -> pd.Series:
+    if col.name == "condition":
+        return col.map({c: k for k, c in enumerate(CONDITION_ORDER)}).fillna(len(CONDITION_ORDER))
+    return col
+
+
+def subject_dataset(kept, /, *, subject: str, settings: PreprocessSettings) -> xr.Dataset:
+    """Pack preprocessed trials into one dataset with dimensions trial, step, phase, sample."""
+    n_trial = len(kept)
+    n_phase = settings.n_normalised
+    n_sample = max([s.time_s.size for _, tr in kept for s in tr.steps], default=1)
+    steps = list(STEPS.values())
+
+    def full(shape, fill=np.nan, dtype=float):
+        return np.full(shape, fill, dtype=dtype)
+
+    norm = {k: full((n_trial, 2, n_phase)) for k in _NORMALISED_META}
+    raw = {k: full((n_trial, 2, n_sample)) for k in _RAW_META}
+    n_samples = np.zeros((n_trial, 2), dtype=np.int32)
+    plate_z = full((n_trial, 2))
+    leg_len = full((n_trial, 2))
+    leg_side = np.full((n_trial, 2), "", dtype=object)
+    for i, (_, tr) in enumerate(kept):
+        for j, st in enumerate(tr.steps):
+            n = st.time_s.size
+            n_samples[i, j] = n
+            for k in _RAW_META:
+                raw[k][i, j, :n] = getattr(st, k)
+            for k in _NORMALISED_META:
+                norm[k][i, j] = st.normalised[k]
+            plate_z[i, j] = st.plate_surface_z_m
+            leg_len[i, j] = st.stance_leg_length_m
+            leg_side[i, j] = st.stance_leg
+    dims3n = ("trial", "step", "phase")
+    dims3r = ("trial", "step", "sample")
+    data = {f"norm_{k}": (dims3n, v, {"units": u, "long_name": ln}) for k, (u, ln) in _NORMALISED_META.items()
+            for v in [norm[k]]}
+    data |= {f"raw_{k}": (dims3r, v, {"units": u, "long_name": ln}) for k, (u, ln) in _RAW_META.items()
+             for v in [raw[k]]}
+    data |= {
+        "n_samples": (("trial", "step"), n_samples, {"units": "1", "long_name": "analog samples in stance"}),
+        "plate_surface_z_m": (("trial", "step"), plate_z, {"units": "m", "long_name": "plate surface height"}),
+        "stance_leg_length_m": (("trial", "step"), leg_len,
+                                {"units": "m", "long_name": "mean LMAL-GTR distance of the stance leg"}),
+        "stance_leg": (("trial", "step"), leg_side.astype(str), {"long_name": "side of the stance leg (R/L)"}),
+        "condition": (("trial",), np.array([m["condition"] for m, _ in kept], dtype=str),
+                      {"long_name": "ground condition"}),
+        "trial_number": (("trial",), np.array([int(m["trial"]) for m, _ in kept], dtype=np.int32),
+                         {"units": "1", "long_name": "trial number within the condition"}),
+        "source_file": (("trial",), np.array([str(m["file"]) for m, _ in kept], dtype=str),
+                        {"long_name": "C3D file"}),
+        "mass_kg": (("trial",), np.array([m["mass_kg"] for m, _ in kept], dtype=float),
+                    {"units": "kg", "long_name": "body mass (subjects.csv)"}),
+        "leg_length_m": (("trial",), np.array([m["leg_length_m"] for m, _ in kept], dtype=float),
+                         {"units": "m", "long_name": "static leg length (subjects.csv)"}),
+        "gap_samples_filled": (("trial",), np.array([tr.n_gap_samples_filled for _, tr in kept], dtype=np.int32),
+                               {"units": "1", "long_name": "marker coordinate samples filled by interpolation"}),
+    }
+    coords = {
+        "trial": ("trial", np.arange(n_trial, dtype=np.int32), {"units": "1", "long_name": "trial index"}),
+        "step": ("step", np.array(steps, dtype=np.int32), {"units": "1", "long_name": "step (-1 plate 1, 0 plate 2)"}),
+        "phase": ("phase", np.linspace(0.0, 100.0, n_phase), {"units": "percent", "long_name": "percent of stance"}),
+        "sample": ("sample", np.arange(n_sample, dtype=np.int32), {"units": "1", "long_name": "stance sample index"}),
+    }
+    return xr.Dataset(data, coords=coords, attrs={"subject": subject, "title": f"preprocessed trials of {subject}"})
+
+
+def steps_from_dataset(ds: xr.Dataset, trial: int) -> list[StepSeries]:
+    """Rebuild the two :class:`StepSeries` of trial index ``trial`` from a subject dataset."""
+    out = []
+    for j, step in enumerate(ds["step"].values):
+        n = int(ds["n_samples"].values[trial, j])
+        kw = {k: ds[f"raw_{k}"].values[trial, j, :n] for k in _RAW_META}
+        out.append(StepSeries(
+            step=int(step), plate_surface_z_m=float(ds["plate_surface_z_m"].values[trial, j]),
+            stance_leg=str(ds["stance_leg"].values[trial, j]),
+            stance_leg_length_m=float(ds["stance_leg_length_m"].values[trial, j]),
+            normalised={k: ds[f"norm_{k}"].values[trial, j] for k in _NORMALISED_META}, **kw))
+    return out
+
+
+def analyse_subject(ds: xr.Dataset, /, *, settings: AnalysisSettings):
+    """Per-stance and per-condition analysis of one subject's preprocessed dataset.
+
+    Returns
+    -------
+    stances : pandas.DataFrame
+        One row per trial and step: timing, normalised impulses, speed,
+        duty factor (step 0), CoM height at touch-down, VP of both datasets
+        (NaN for C0, with ``vp_status``), trial R^2 and line spread.
+    vp : pandas.DataFrame
+        ``VP_COLUMNS``: per condition (V0, V10, C10), step and dataset the
+        median VP over trials and R^2 pooled over trials and instants.
+    gait : pandas.DataFrame
+        Per condition and step the median of each trial quantity in
+        ``GAIT_VARIABLES`` and ``n_trials``.
+    """
+    subject = str(ds.attrs.get("subject", ""))
+    rows = []
+    angles: dict[tuple, list] = {}
+    for i in range(ds.sizes["trial"]):
+        cond = str(ds["condition"].values[i])
+        steps = steps_from_dataset(ds, i)
+        base = {"subject": subject, "condition": cond, "trial": int(ds["trial_number"].values[i]),
+                "file": str(ds["source_file"].values[i])}
+        mass = float(ds["mass_kg"].values[i])
+        leg = float(ds["leg_length_m"].values[i])
+        speed = float(np.mean(np.concatenate([s.com_vx_m_per_s for s in steps])))
+        td = {s.step: s.touchdown_s for s in steps}
+        for st in steps:
+            row = base | {"step": st.step} | stance_quantities(st, mass_kg=mass, leg_length_m=leg)
+            row["speed_m_per_s"] = speed
+            row["duty_factor"] = (row["stance_time_s"] / (2.0 * (td[0] - td[-1]))) if st.step == 0 else np.nan
+            if cond in NO_VP_CONDITIONS:
+                row["vp_status"] = "not estimated: C0 plate-2 CoP is not the foot's (block under the sheet)"
+            else:
+                row["vp_status"] = "ok"
+                for dataset in DATASETS:
+                    try:
+                        vp, th_f, th_vp, spread, n_lines = stance_vp(
+                            st, dropped=settings.dropped(dataset), instants=settings.r2_instants)
+                    except DegenerateLinesError as exc:
+                        row["vp_status"] = f"no VP for the {dataset} % dataset: {exc}"
+                        continue
+                    row |= {f"vp_x_{dataset}_m": vp[0], f"vp_z_{dataset}_m": vp[1],
+                            f"vp_spread_{dataset}_m": spread, f"n_lines_{dataset}": n_lines,
+                            f"r2_trial_{dataset}": r_squared(th_f, th_vp)}
+                    angles.setdefault((cond, st.step, dataset), []).append((th_f, th_vp))
+            rows.append(row)
+    stances = pd.DataFrame(rows, columns=_stance_columns())
+    vp = _vp_table(stances, angles, subject)
+    gait = _gait_table(stances, subject)
+    return stances, vp, gait
+
+
+def _stance_columns() -> list[str]:
+    cols = ["subject", "condition", "trial", "file", "step", "touchdown_s", "takeoff_s", "stance_time_s",
+            "braking_end_s", "impulse_brake_x_norm", "impulse_brake_z_norm", "impulse_prop_x_norm",
+            "impulse_prop_z_norm", "speed_m_per_s", "mean_vx_m_per_s", "duty_factor", "com_height_td_m",
+            "stance_leg", "stance_leg_length_m", "n_samples", "vp_status"]
+    for d in DATASETS:
+        cols += [f"vp_x_{d}_m", f"vp_z_{d}_m", f"r2_trial_{d}", f"vp_spread_{d}_m", f"n_lines_{d}"]
+    return cols
+
+
+def _vp_table(stances: pd.DataFrame, angles: dict, subject: str) -> pd.DataFrame:
+    rows = []
+    for cond in VP_CONDITIONS:
+        for step in STEPS.values():
+            for d in DATASETS:
+                sel = stances[(stances["condition"] == cond) & (stances["step"] == step)]
+                sel = sel[np.isfinite(sel[f"vp_x_{d}_m"].astype(float))]
+                pairs = angles.get((cond, step, d), [])
+                r2 = (r_squared(np.concatenate([p[0] for p in pairs]), np.concatenate([p[1] for p in pairs]))
+                      if pairs else np.nan)
+                rows.append({"subject": subject, "condition": cond, "step": step, "dataset": d,
+                             "vp_x_m": float(sel[f"vp_x_{d}_m"].median()) if len(sel) else np.nan,
+                             "vp_z_m": float(sel[f"vp_z_{d}_m"].median()) if len(sel) else np.nan,
+                             "r2": r2, "n_trials": len(sel)})
+    return pd.DataFrame(rows, columns=VP_COLUMNS)
+
+
+def _gait_table(stances: pd.DataFrame, subject: str) -> pd.DataFrame:
+    rows = []
+    for cond in CONDITION_ORDER:
+        for step in STEPS.values():
+            sel = stances[(stances["condition"] == cond) & (stances["step"] == step)]
+            row = {"subject": subject, "condition": cond, "step": step, "n_trials": len(sel)}
+            for v in GAIT_VARIABLES:
+                vals = sel[v].astype(float)
+                row[v] = float(vals.median()) if vals.notna().any() else np.nan
+            rows.append(row)
+    return pd.DataFrame(rows, columns=["subject", "condition", "step", "n_trials", *GAIT_VARIABLES])

@@ -1,0 +1,156 @@
+"""Per-subject preprocessing (real C3D files through the reader), NetCDF round trip and analysis."""
+
+from __future__ import annotations
+
+import re
+
+import numpy as np
+import pandas as pd
+import pytest
+import xarray as xr
+from exp_factory import make_trial, write_c3d
+
+from vprun.experiment.stance_analysis import AnalysisSettings
+from vprun.experiment.subject import (
+    EXCLUSION_COLUMNS,
+    VP_COLUMNS,
+    analyse_subject,
+    preprocess_subject,
+)
+from vprun.experiment.trial import PreprocessSettings
+from vprun.outputs import write_netcdf
+
+VP = {"V0": (-0.03, -0.30), "V10": (-0.06, -0.35), "C10": (-0.08, -0.25), "C0": (-0.03, -0.30)}
+PLATE2 = {"V0": 0.0, "V10": -0.10, "C10": -0.10, "C0": 0.0}
+
+
+@pytest.fixture(scope="module")
+def subject_files(tmp_path_factory):
+    d = tmp_path_factory.mktemp("S01")
+    rows = []
+    for cond in ("V0", "V10", "C0", "C10"):
+        for trial in (1, 2):
+            ds = make_trial(vp=VP[cond], plate_z=(0.0, PLATE2[cond]), condition=cond,
+                            speed=4.8 + 0.05 * trial, noise_n=1.0, seed=trial)
+            path = write_c3d(ds, d / f"S01_{cond}_{trial}.c3d")
+            rows.append({"subject": "S01", "condition": cond, "trial": trial, "path": str(path),
+                         "mass_kg": 75.0, "height_m": 1.8, "leg_length_m": 0.9, "file_exists": True})
+    # a listed file that does not exist, a corrupt file, a trial with a long marker gap
+    rows.append(rows[0] | {"trial": 3, "path": str(d / "missing.c3d"), "file_exists": False})
+    bad = d / "corrupt.c3d"
+    bad.write_bytes(b"not a c3d file")
+    rows.append(rows[0] | {"trial": 4, "path": str(bad)})
+    gap = make_trial(vp=VP["V0"], condition="V0")
+    gap["markers"].loc[{"marker": "L5"}][:, 30:60] = np.nan
+    rows.append(rows[0] | {"trial": 5, "path": str(write_c3d(gap, d / "gap.c3d"))})
+    # a misspelt marker label, and a file the sheet believes exists but is gone
+    rows.append(rows[0] | {"trial": 6, "path": str(write_c3d(make_trial(condition="V0"), d / "label.c3d",
+                                                              rename={"C7": "C_7"}))})
+    rows.append(rows[0] | {"trial": 7, "path": str(d / "vanished.c3d"), "file_exists": True})
+    return pd.DataFrame(rows)
+
+
+@pytest.fixture(scope="module")
+def processed(subject_files, tmp_path_factory):
+    ds, excluded = preprocess_subject(subject_files, settings=PreprocessSettings())
+    path = tmp_path_factory.mktemp("nc") / "S01.nc"
+    write_netcdf(ds, path)
+    with xr.open_dataset(path) as back:
+        back = back.load()
+    return ds, back, excluded
+
+
+def test_exclusions_are_recorded_with_reasons(processed):
+    _, _, excluded = processed
+    assert list(excluded.columns) == EXCLUSION_COLUMNS
+    reasons = dict(zip(excluded["trial"], excluded["reason"], strict=True))
+    assert set(reasons) == {3, 4, 5, 6, 7}
+    assert "label.c3d" in reasons[6] and "C7" in reasons[6]
+    assert "vanished.c3d" in reasons[7] and "not found" in reasons[7]
+    assert "does not exist" in reasons[3]
+    # the reader's own message (TrialFileError) names the file and the problem
+    assert "corrupt.c3d" in reasons[4] and re.search("truncated|corrupt|cannot read", reasons[4])
+    assert "marker gap too long: L5" in reasons[5]
+
+
+def test_netcdf_has_trials_units_and_round_trips(processed):
+    ds, back, _ = processed
+    assert back.sizes["trial"] == 8 and back.sizes["phase"] == 101
+    assert list(back["condition"].values) == ["V0", "V0", "V10", "V10", "C0", "C0", "C10", "C10"]
+    for name, var in back.data_vars.items():
+        assert "long_name" in var.attrs, name
+        if var.dtype.kind in "fiu":
+            assert "units" in var.attrs, name
+    np.testing.assert_array_equal(back["raw_grf_z_n"].values, ds["raw_grf_z_n"].values)
+    assert back["plate_surface_z_m"].sel(step=0).values.tolist() == [0.0, 0.0, -0.1, -0.1, 0.0, 0.0, -0.1, -0.1]
+
+
+def test_analysis_recovers_the_vp_per_condition(processed):
+    _, back, _ = processed
+    stances, vp, gait = analyse_subject(back, settings=AnalysisSettings())
+    assert list(vp.columns) == VP_COLUMNS
+    assert len(stances) == 16
+    c0 = stances[stances["condition"] == "C0"]
+    assert c0["vp_x_90_m"].isna().all() and c0["vp_status"].str.startswith("not estimated").all()
+    for cond in ("V0", "V10", "C10"):
+        for step in (-1, 0):
+            row = vp[(vp["condition"] == cond) & (vp["step"] == step) & (vp["dataset"] == 90)].iloc[0]
+            assert row["n_trials"] == 2
+            assert row["vp_x_m"] == pytest.approx(VP[cond][0], abs=3e-3)
+            assert row["vp_z_m"] == pytest.approx(VP[cond][1], abs=3e-3)
+            assert row["r2"] > 0.99
+    assert set(vp["condition"]) == {"V0", "V10", "C10"}
+    s0 = stances[stances["step"] == 0]
+    # duty factor = stance time / (2 (TD0 - TD-1)); contacts 0.20-0.38 s and 0.55-0.72 s
+    np.testing.assert_allclose(s0["duty_factor"], 0.17 / 0.70, atol=0.01)
+    g = gait[(gait["condition"] == "V0") & (gait["step"] == 0)].iloc[0]
+    assert g["n_trials"] == 2 and g["speed_m_per_s"] == pytest.approx(4.875, abs=2e-3)
+
+
+def test_subject_without_usable_trials_gives_an_empty_dataset(subject_files, tmp_path):
+    rows = subject_files[subject_files["trial"] >= 3]
+    ds, excluded = preprocess_subject(rows, settings=PreprocessSettings())
+    assert ds.sizes["trial"] == 0 and len(excluded) == 5
+    write_netcdf(ds, tmp_path / "empty.nc")
+    with xr.open_dataset(tmp_path / "empty.nc") as back:
+        stances, vp, gait = analyse_subject(back.load(), settings=AnalysisSettings())
+    assert len(stances) == 0 and (vp["n_trials"] == 0).all() and vp["vp_x_m"].isna().all()
+
+
+def test_trial_counts_account_for_every_listed_trial(subject_files, processed):
+    from vprun.experiment.aggregate import trial_counts
+
+    _, back, excluded = processed
+    stances, _, _ = analyse_subject(back, settings=AnalysisSettings())
+    counts = trial_counts(subject_files, stances, excluded).set_index("condition")
+    assert counts.loc["V0", "n_listed"] == 7 and counts.loc["V0", "n_used"] == 2
+    assert counts.loc["V0", "n_excluded"] == 5
+    assert not counts.loc["C0", "vp_estimated"] and counts.loc["C10", "vp_estimated"]
+    with pytest.raises(ValueError, match="neither used nor excluded"):
+        trial_counts(subject_files, stances, excluded.iloc[:1])
+
+
+def test_figures_render(processed, tmp_path):
+    from vprun.experiment.aggregate import mean_grf_curves
+    from vprun.experiment.plots import (
+        plot_grf_vectors,
+        plot_mean_grf,
+        plot_vp_by_condition,
+        representative_trial,
+    )
+    from vprun.plotting import save_figure
+
+    _, back, _ = processed
+    stances, vp, _ = analyse_subject(back, settings=AnalysisSettings())
+    row = representative_trial(stances, condition="V0", step=0)
+    spreads = stances[(stances.condition == "V0") & (stances.step == 0)]["vp_spread_90_m"]
+    assert abs(row["vp_spread_90_m"] - spreads.median()) == (spreads - spreads.median()).abs().min()
+    idx = int(np.flatnonzero((back["condition"].values == "V0") & (back["trial_number"].values == row["trial"]))[0])
+    fig = plot_grf_vectors([("V0", back, idx, row)], settings=AnalysisSettings())
+    save_figure(fig, [tmp_path / "v.png", tmp_path / "v.pdf"])
+    save_figure(plot_vp_by_condition(vp, conditions=["V0", "V10", "C10"]), [tmp_path / "b.png"])
+    curves, phase = mean_grf_curves([back], conditions=["V0", "V10", "C10"])
+    assert curves["V0"].shape == (1, 2, 101)
+    assert curves["V0"][0, 1].max() == pytest.approx(2.5, abs=0.1)  # factory peak 2.5 BW
+    save_figure(plot_mean_grf(curves, phase), [tmp_path / "m.png"])
+    assert all((tmp_path / n).stat().st_size > 1000 for n in ("v.png", "v.pdf", "b.png", "m.png"))

@@ -1,0 +1,88 @@
+# Stage: compare -- experiment vs. model (paper section 4.3 "Experiments vs. model", figures 11-13,
+# appendix figures A4-A6). Step 0 of V0, V10, C10 (mean across subjects of each subject's mean
+# curve, ± s.e. or ± s.d.) beside steps -1, 0, 1 of the simulated drop compare.dz_m.
+# Inputs: the per-subject preprocessed NetCDFs, results/exp/stances.csv (impulses) and only the
+# step-down run of that drop, so a changed simulation drop list or sweep reruns nothing here.
+# Params: only config["compare"]; what else changes the curves arrives through the input files.
+COMPARE = config["compare"]
+COMPARE_DZ = f"{float(COMPARE['dz_m']):.2f}"
+if COMPARE_DZ not in SIM_DZ:
+    raise WorkflowError(
+        f"compare.dz_m = {COMPARE['dz_m']} is not among simulation.stepdown.dz_m "
+        f"{sorted(SIM_DZ.values())}; add it there or choose one of them"
+    )
+COMPARE_STEPDOWN = f"results/sim/stepdown/dz_{COMPARE_DZ}.nc"
+COMPARE_CURVES = "results/compare/curves.nc"
+COMPARE_FIGURES = [
+    "compare_com_states_se",
+    "compare_kinetic_energy_se",
+    "compare_potential_energy_se",
+    "compare_grf",
+    "compare_com_states_sd",
+    "compare_energy_sd",
+]
+
+
+rule compare_curves:
+    input:
+        nc=expand("results/exp/preprocessed/{subject}.nc", subject=SUBJECTS),
+        stepdown=COMPARE_STEPDOWN,
+    output:
+        nc=COMPARE_CURVES,
+    params:
+        compare=COMPARE,
+    conda:
+        CONDA_ENV
+    log:
+        log_path("compare/curves"),
+    script:
+        "../scripts/compare_curves.py"
+
+
+rule compare_table:
+    input:
+        curves=COMPARE_CURVES,
+        stances="results/exp/stances.csv",
+        stepdown=COMPARE_STEPDOWN,
+    output:
+        csv=report("results/tables/exp_vs_model.csv", caption="../report/compare_table.rst",
+                   category="Experiment vs. model", subcategory="Tables"),
+        md="results/tables/exp_vs_model.md",
+    params:
+        compare=COMPARE,
+    conda:
+        CONDA_ENV
+    log:
+        log_path("compare/table"),
+    script:
+        "../scripts/compare_table.py"
+
+
+# One rule per figure (a report caption cannot contain a wildcard).
+for _cmp_fig in COMPARE_FIGURES:
+
+    rule:
+        name:
+            f"figure_{_cmp_fig}"
+        input:
+            curves=COMPARE_CURVES,
+        output:
+            png=report(f"results/figures/{_cmp_fig}.png", caption=f"../report/{_cmp_fig}.rst",
+                       category="Experiment vs. model", subcategory="Figures"),
+            pdf=f"results/figures/{_cmp_fig}.pdf",
+        params:
+            figure=_cmp_fig,
+        conda:
+            CONDA_ENV
+        log:
+            log_path(f"compare/figure_{_cmp_fig}"),
+        script:
+            "../scripts/compare_figure.py"
+
+
+register_targets(
+    COMPARE_CURVES,
+    "results/tables/exp_vs_model.csv",
+    "results/tables/exp_vs_model.md",
+    *expand("results/figures/{figure}.{ext}", figure=COMPARE_FIGURES, ext=["png", "pdf"]),
+)

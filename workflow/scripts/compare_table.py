@@ -1,0 +1,18 @@
+"""Experiment vs. model numbers -> results/tables/exp_vs_model.{csv,md} (thin adapter)."""
+
+import pandas as pd
+import xarray as xr
+
+from vprun.compare import comparison_table, render_markdown
+from vprun.logs import script_logging
+from vprun.outputs import write_csv, write_text
+
+with script_logging(snakemake.log[0]):
+    with xr.open_dataset(snakemake.input.curves) as ds:
+        curves = ds.load()
+    with xr.open_dataset(snakemake.input.stepdown) as ds:
+        stepdown = ds.load()
+    stances = pd.read_csv(snakemake.input.stances, dtype={"subject": str, "condition": str})
+    table = comparison_table(curves, stances, stepdown, dz=float(snakemake.params.compare["dz_m"]))
+    write_csv(table, snakemake.output.csv)
+    write_text(render_markdown(table), snakemake.output.md)

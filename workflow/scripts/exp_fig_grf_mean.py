@@ -1,0 +1,16 @@
+"""Figure: mean ± s.e. GRF over normalised stance of step 0 (thin adapter)."""
+
+import xarray as xr
+
+from vprun.experiment.aggregate import mean_grf_curves
+from vprun.experiment.plots import plot_mean_grf
+from vprun.logs import script_logging
+from vprun.plotting import save_figure
+
+with script_logging(snakemake.log[0]):
+    datasets = []
+    for path in snakemake.input.nc:
+        with xr.open_dataset(path) as ds:
+            datasets.append(ds[["condition", "norm_grf_x_bw", "norm_grf_z_bw"]].load())
+    curves, phase = mean_grf_curves(datasets, conditions=list(snakemake.params.conditions), step=0)
+    save_figure(plot_mean_grf(curves, phase), [snakemake.output.png, snakemake.output.pdf])

@@ -1,0 +1,25 @@
+"""Figure: GRF vectors and VP of a representative V0 and C10 trial, step 0 (thin adapter)."""
+
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import xarray as xr
+
+from vprun.experiment.plots import plot_grf_vectors, representative_trial
+from vprun.experiment.stance_analysis import AnalysisSettings
+from vprun.logs import script_logging
+from vprun.plotting import save_figure
+
+with script_logging(snakemake.log[0]):
+    stances = pd.read_csv(snakemake.input.stances, dtype={"subject": str})
+    nc_by_subject = {Path(p).stem: p for p in snakemake.input.nc}
+    examples = []
+    for cond in snakemake.params.conditions:
+        row = representative_trial(stances, condition=cond, step=0)
+        with xr.open_dataset(nc_by_subject[row["subject"]]) as ds:
+            ds = ds.load()
+        match = np.flatnonzero((ds["condition"].values == cond) & (ds["trial_number"].values == int(row["trial"])))
+        examples.append((cond, ds, int(match[0]), row))
+    fig = plot_grf_vectors(examples, settings=AnalysisSettings.from_config(snakemake.params.analysis))
+    save_figure(fig, [snakemake.output.png, snakemake.output.pdf])

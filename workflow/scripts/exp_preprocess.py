@@ -1,0 +1,27 @@
+"""Preprocess every trial of one subject -> results/exp/preprocessed/{subject}.nc (thin adapter)."""
+
+import logging
+
+import pandas as pd
+
+from vprun.experiment.subject import preprocess_subject
+from vprun.experiment.trial import PreprocessSettings
+from vprun.logs import script_logging
+from vprun.outputs import write_csv, write_netcdf
+from vprun.provenance import netcdf_provenance
+
+with script_logging(snakemake.log[0]):
+    log = logging.getLogger("vprun")
+    sheet = pd.read_csv(snakemake.input.sheet, dtype={"subject": str, "condition": str})
+    rows = sheet[sheet["subject"] == snakemake.wildcards.subject]
+    if rows.empty:
+        raise ValueError(f"subject {snakemake.wildcards.subject} has no rows in {snakemake.input.sheet}")
+    settings = PreprocessSettings.from_config(snakemake.params.preprocess,
+                                              {"n_normalised": snakemake.params.n_normalised})
+    ds, excluded = preprocess_subject(rows, settings=settings)
+    log.info("%s: %d trials used, %d excluded", snakemake.wildcards.subject, ds.sizes["trial"], len(excluded))
+    for r in excluded.itertuples():
+        log.info("excluded %s %s trial %s: %s", r.subject, r.condition, r.trial, r.reason)
+    params = {"preprocess": dict(snakemake.params.preprocess), "n_normalised": snakemake.params.n_normalised}
+    write_netcdf(ds, snakemake.output.nc, provenance=netcdf_provenance(params))
+    write_csv(excluded, snakemake.output.excluded)

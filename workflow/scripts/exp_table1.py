@@ -1,0 +1,18 @@
+"""Table 1 as tidy CSV, Markdown and LaTeX (thin adapter)."""
+
+import pandas as pd
+
+from vprun.logs import script_logging
+from vprun.outputs import write_csv, write_text
+from vprun.stats.table1 import assemble_table1, render_latex, render_markdown
+
+with script_logging(snakemake.log[0]):
+    conditions = list(snakemake.params.conditions)
+    alpha = float(snakemake.params.stats["alpha"])
+    values = pd.read_csv(snakemake.input.values, dtype={"subject": str})
+    anova = pd.read_csv(snakemake.input.anova)
+    posthoc = pd.read_csv(snakemake.input.posthoc)
+    table = assemble_table1(values, anova, posthoc, conditions=conditions, alpha=alpha)
+    write_csv(table, snakemake.output.csv)
+    write_text(render_markdown(table, conditions=conditions, alpha=alpha), snakemake.output.md)
+    write_text(render_latex(table, conditions=conditions, alpha=alpha), snakemake.output.tex)

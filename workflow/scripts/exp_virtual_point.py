@@ -1,0 +1,39 @@
+"""Per-stance VP, impulses and gait timing of every subject, and the tidy tables of results/exp/ (thin adapter)."""
+
+import logging
+
+import pandas as pd
+import xarray as xr
+
+from vprun.experiment.aggregate import concat_tables, trial_counts
+from vprun.experiment.stance_analysis import AnalysisSettings
+from vprun.experiment.subject import EXCLUSION_COLUMNS, VP_COLUMNS, analyse_subject
+from vprun.logs import script_logging
+from vprun.outputs import write_csv
+
+with script_logging(snakemake.log[0]):
+    log = logging.getLogger("vprun")
+    settings = AnalysisSettings.from_config(snakemake.params.analysis)
+    out = snakemake.output
+    stances, vp, gait = [], [], []
+    for k, nc in enumerate(snakemake.input.nc):
+        with xr.open_dataset(nc) as ds:
+            ds = ds.load()
+        st, v, g = analyse_subject(ds, settings=settings)
+        log.info("%s: %d stances", ds.attrs.get("subject", nc), len(st))
+        write_csv(st, out.subject_stances[k])
+        write_csv(v, out.subject_vp[k])
+        write_csv(g, out.subject_gait[k])
+        stances.append(st)
+        vp.append(v)
+        gait.append(g)
+    excluded = concat_tables(
+        [pd.read_csv(p, dtype={"subject": str, "condition": str}) for p in snakemake.input.excluded],
+        columns=EXCLUSION_COLUMNS)
+    stances = concat_tables(stances)
+    sheet = pd.read_csv(snakemake.input.sheet, dtype={"subject": str, "condition": str})
+    write_csv(stances, out.stances)
+    write_csv(concat_tables(vp, columns=VP_COLUMNS), out.vp)
+    write_csv(concat_tables(gait), out.gait)
+    write_csv(excluded, out.excluded)
+    write_csv(trial_counts(sheet, stances, excluded), out.counts)
