@@ -53,12 +53,13 @@ def test_dry_run_of_default_config_lists_the_whole_dag(tmp_path):
     jobs = _dry_run_jobs(work)
     for rule in ("generate_synthetic", "trial_sheet", "provenance", "manifest", "all"):
         assert jobs.get(rule) == 1, jobs
-    expected = {"base_gait", "simulate_stepdown", "table1", "table2"}
-    missing = sorted(r for r in expected if not any(j.startswith(r) for j in jobs))
+    expected = {"base_gait", "simulate_stepdown", "combine_stepdown", "exp_table1", "exp_stats",
+                "table2_and_stepdown_tables", "kvp_scan", "sweep_combine"}
+    missing = sorted(expected - set(jobs))
     assert not missing, f"rules missing from the DAG: {missing}; got {sorted(jobs)}"
     # one preprocessing job per subject of the paper-scale dataset, one step-down job per drop
     assert jobs["simulate_stepdown"] == 4, jobs
-    assert jobs.get("preprocess_subject") == 10, jobs
+    assert jobs.get("exp_preprocess") == 10, jobs
 
 
 @pytest.mark.integration

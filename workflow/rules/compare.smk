@@ -4,6 +4,7 @@
 # Inputs: the per-subject preprocessed NetCDFs, results/exp/stances.csv (impulses) and only the
 # step-down run of that drop, so a changed simulation drop list or sweep reruns nothing here.
 # Params: only config["compare"]; what else changes the curves arrives through the input files.
+# Include after data.smk (SUBJECTS) and simulate.smk (SIM_DZ), before provenance.smk.
 COMPARE = config["compare"]
 COMPARE_DZ = f"{float(COMPARE['dz_m']):.2f}"
 if COMPARE_DZ not in SIM_DZ:
@@ -58,26 +59,29 @@ rule compare_table:
         "../scripts/compare_table.py"
 
 
-# One rule per figure (a report caption cannot contain a wildcard).
-for _cmp_fig in COMPARE_FIGURES:
+# All six figures in one job (each start-up of Python + matplotlib costs seconds), each PNG
+# in report() with its own caption.
+COMPARE_FIGURE_OUTPUTS = {
+    **{f"{fig}_png": report(f"results/figures/{fig}.png", caption=f"../report/{fig}.rst",
+                            category="Experiment vs. model", subcategory="Figures")
+       for fig in COMPARE_FIGURES},
+    **{f"{fig}_pdf": f"results/figures/{fig}.pdf" for fig in COMPARE_FIGURES},
+}
 
-    rule:
-        name:
-            f"figure_{_cmp_fig}"
-        input:
-            curves=COMPARE_CURVES,
-        output:
-            png=report(f"results/figures/{_cmp_fig}.png", caption=f"../report/{_cmp_fig}.rst",
-                       category="Experiment vs. model", subcategory="Figures"),
-            pdf=f"results/figures/{_cmp_fig}.pdf",
-        params:
-            figure=_cmp_fig,
-        conda:
-            CONDA_ENV
-        log:
-            log_path(f"compare/figure_{_cmp_fig}"),
-        script:
-            "../scripts/compare_figure.py"
+
+rule compare_figures:
+    input:
+        curves=COMPARE_CURVES,
+    output:
+        **COMPARE_FIGURE_OUTPUTS,
+    params:
+        figures=COMPARE_FIGURES,
+    conda:
+        CONDA_ENV
+    log:
+        log_path("compare/figures"),
+    script:
+        "../scripts/compare_figures.py"
 
 
 register_targets(

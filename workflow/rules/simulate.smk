@@ -9,6 +9,9 @@ SIM = config["simulation"]
 _SIM_BASE_KEYS = ("model", "base_gait", "solver", "falls", "n_normalised")
 SIM_BASE = {k: SIM[k] for k in _SIM_BASE_KEYS}
 SIM_STEPDOWN = {k: SIM[k] for k in _SIM_BASE_KEYS + ("controller", "stepdown")}
+# One drop per job: its height comes from the wildcard, so the list of drops is left out (adding a
+# drop must not rerun the drops that exist).
+SIM_ONE_DROP = {**SIM_STEPDOWN, "stepdown": {k: v for k, v in SIM["stepdown"].items() if k != "dz_m"}}
 SIM_SCAN = {k: SIM[k] for k in _SIM_BASE_KEYS + ("controller", "stepdown", "k_vp_scan")}
 SIM_DZ = {f"{float(v):.2f}": float(v) for v in SIM["stepdown"]["dz_m"]}
 SIM_CHUNKS = chunk_points(SIM["sweep"])
@@ -39,7 +42,7 @@ rule simulate_stepdown:
     output:
         nc="results/sim/stepdown/dz_{dz}.nc",
     params:
-        sim=SIM_STEPDOWN,
+        sim=SIM_ONE_DROP,
         dz=lambda wc: SIM_DZ[wc.dz],
     conda:
         CONDA_ENV

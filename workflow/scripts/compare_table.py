@@ -1,5 +1,7 @@
 """Experiment vs. model numbers -> results/tables/exp_vs_model.{csv,md} (thin adapter)."""
 
+import logging
+
 import pandas as pd
 import xarray as xr
 
@@ -14,5 +16,6 @@ with script_logging(snakemake.log[0]):
         stepdown = ds.load()
     stances = pd.read_csv(snakemake.input.stances, dtype={"subject": str, "condition": str})
     table = comparison_table(curves, stances, stepdown, dz=float(snakemake.params.compare["dz_m"]))
+    logging.getLogger("vprun").info("%d rows, %d quantities", len(table), table["quantity"].nunique())
     write_csv(table, snakemake.output.csv)
     write_text(render_markdown(table), snakemake.output.md)
