@@ -30,6 +30,30 @@ include: "workflow/rules/report.smk"
 include: "workflow/rules/provenance.smk"
 
 
+# Small jobs that run on the submitting machine when a cluster executor is used
+# (workflow/profiles/slurm); everything else is submitted.
+localrules:
+    all,
+    trial_sheet,
+    exp_stats,
+    exp_table1,
+    exp_fig_grf_vectors,
+    exp_fig_vp_by_condition,
+    exp_fig_grf_mean,
+    combine_stepdown,
+    table2_and_stepdown_tables,
+    figure_sim_trajectories,
+    figure_sim_energy,
+    figure_sim_grf_impulses,
+    figure_sim_kvp_scan,
+    figure_sim_sweep,
+    compare_table,
+    compare_figures,
+    config_record,
+    provenance,
+    manifest,
+
+
 rule all:
     default_target: True
     input:

@@ -6,11 +6,14 @@ Measures, in a temporary copy of the project with the default (paper-scale) conf
 * a no-op rerun (target ≤ 5 s),
 * the rerun after changing ``simulation.controller.k_vp`` (target ≤ 60 s),
 
-and writes the figures to ``results/benchmarks/pipeline.json`` of this checkout.
+and, with ``--twice``, a second clean build in another copy whose
+``results/MANIFEST.sha256`` must equal the first (issue 6: two clean builds of
+the default config give identical manifests). Writes the figures to
+``results/benchmarks/pipeline.json`` of this checkout.
 
 Usage::
 
-    .venv/bin/python benchmarks/bench_pipeline.py
+    .venv/bin/python benchmarks/bench_pipeline.py [--twice]
 """
 
 from __future__ import annotations
@@ -42,17 +45,33 @@ def _snakemake(work: Path, *args: str) -> float:
     return elapsed
 
 
+def _copy(work: Path) -> None:
+    work.mkdir()
+    for item in ITEMS:
+        src = ROOT / item
+        if src.is_dir():
+            shutil.copytree(src, work / item, ignore=shutil.ignore_patterns("__pycache__", "raw"))
+        else:
+            shutil.copy2(src, work / item)
+
+
 def main() -> None:
+    twice = "--twice" in sys.argv[1:]
+    identical = None
     with tempfile.TemporaryDirectory(prefix="vprun-bench-") as tmp:
         work = Path(tmp) / "proj"
-        work.mkdir()
-        for item in ITEMS:
-            src = ROOT / item
-            if src.is_dir():
-                shutil.copytree(src, work / item, ignore=shutil.ignore_patterns("__pycache__", "raw"))
-            else:
-                shutil.copy2(src, work / item)
+        _copy(work)
         clean = _snakemake(work)
+        if twice:
+            other = Path(tmp) / "proj2"
+            _copy(other)
+            _snakemake(other)
+            first = (work / "results" / "MANIFEST.sha256").read_text()
+            second = (other / "results" / "MANIFEST.sha256").read_text()
+            identical = first == second
+            if not identical:
+                diff = sorted(set(first.splitlines()) ^ set(second.splitlines()))
+                print("manifests differ:\n" + "\n".join(diff[:40]), file=sys.stderr)
         noop = _snakemake(work)
         cfg = yaml.safe_load((work / "config" / "config.yaml").read_text())
         k_vp = cfg["simulation"]["controller"]["k_vp"]
@@ -62,6 +81,7 @@ def main() -> None:
         "clean_build_s": round(clean, 2), "clean_build_target_s": 300,
         "noop_rerun_s": round(noop, 2), "noop_rerun_target_s": 5,
         "k_vp_rerun_s": round(rerun, 2), "k_vp_rerun_target_s": 60,
+        "two_clean_builds_identical_manifests": identical,
         "cores": 2, "cpu_count": os.cpu_count(),
     }
     out = ROOT / "results" / "benchmarks" / "pipeline.json"

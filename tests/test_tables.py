@@ -91,7 +91,8 @@ def test_table1_p_values_are_probabilities(table1):
 
 
 def test_table1_superscripts_exactly_where_sidak_post_hoc_is_significant(small_build, table1):
-    """'a' marks a difference from V0, 'b' from V10 (Šidák-corrected post hoc p < alpha).
+    """'a' marks a difference from V0, 'b' from V10 (Šidák-corrected post hoc p < alpha),
+    on the later column of the pair, as in the paper (V0 carries none).
 
     As in the paper, post hoc tests are read only where the rm-ANOVA of the row is
     significant; the check recomputes every superscript from the post hoc table.
@@ -111,8 +112,12 @@ def test_table1_superscripts_exactly_where_sidak_post_hoc_is_significant(small_b
         for _, row in rows.iterrows():
             want = ""
             if anova_p < alpha:
+                # as in the paper's layout, a mark sits on the later column of a pair:
+                # 'a' on V10 and C10 (vs V0), 'b' on C10 (vs V10)
+                order = ["V0", "V10", "C10"]
                 marks = [m for m, ref in (("a", "V0"), ("b", "V10"))
-                         if row["condition"] != ref and p_between(variable, step, row["condition"], ref) < alpha]
+                         if order.index(row["condition"]) > order.index(ref)
+                         and p_between(variable, step, row["condition"], ref) < alpha]
                 want = ",".join(marks)
             got = "" if pd.isna(row["superscript"]) else str(row["superscript"])
             assert got == want, (variable, step, row["condition"], got, want)

@@ -12,7 +12,12 @@ SIM_STEPDOWN = {k: SIM[k] for k in _SIM_BASE_KEYS + ("controller", "stepdown")}
 # One drop per job: its height comes from the wildcard, so the list of drops is left out (adding a
 # drop must not rerun the drops that exist).
 SIM_ONE_DROP = {**SIM_STEPDOWN, "stepdown": {k: v for k, v in SIM["stepdown"].items() if k != "dz_m"}}
-SIM_SCAN = {k: SIM[k] for k in _SIM_BASE_KEYS + ("controller", "stepdown", "k_vp_scan")}
+# The k_vp scan sets k_vp and the trunk measure itself; a sweep point sets k_vp and the drop.
+_without = lambda section, *keys: {k: v for k, v in SIM[section].items() if k not in keys}  # noqa: E731
+SIM_SCAN = {**{k: SIM[k] for k in _SIM_BASE_KEYS + ("stepdown", "k_vp_scan")},
+            "controller": _without("controller", "k_vp", "trunk_measure")}
+SIM_SWEEP = {**{k: SIM[k] for k in _SIM_BASE_KEYS},
+             "controller": _without("controller", "k_vp"), "stepdown": _without("stepdown", "dz_m")}
 SIM_DZ = {f"{float(v):.2f}": float(v) for v in SIM["stepdown"]["dz_m"]}
 SIM_CHUNKS = chunk_points(SIM["sweep"])
 SIM_FIGURES = ["sim_trajectories", "sim_energy", "sim_grf_impulses", "sim_kvp_scan", "sim_sweep"]
@@ -86,7 +91,7 @@ rule sweep_chunk:
     output:
         nc="results/sim/sweep/chunk_{chunk}.nc",
     params:
-        sim=SIM_STEPDOWN,
+        sim=SIM_SWEEP,
         points=lambda wc: [list(p) for p in SIM_CHUNKS[wc.chunk]],
     conda:
         CONDA_ENV
