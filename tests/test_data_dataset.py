@@ -49,7 +49,7 @@ def tiny(tmp_path_factory) -> Path:
 
 
 def _broken(tiny: Path, tmp_path: Path, edit) -> Path:
-    dst = tmp_path / "broken"
+    dst = tmp_path / f"broken{len(list(tmp_path.glob('broken*')))}"
     shutil.copytree(tiny, dst)
     edit(dst)
     return dst
@@ -170,9 +170,20 @@ def test_workflow_local_source_uses_and_checks_the_folder(tiny, tmp_path):
     assert sheet["path"].tolist() == [f"{tiny}/{f}" for f in pd.read_csv(tiny / "trials.csv")["file"]]
     assert not (work / "results/dataset").exists()  # nothing generated
 
-    broken = _broken(tiny, tmp_path, lambda f: (f / "S01" / "S01_V0_01.c3d").unlink())
+    # A listed trial file that is missing does not stop the run: the sheet marks it, and the
+    # analysis records it as excluded (tests/test_faults_workflow.py).
+    gone = _broken(tiny, tmp_path, lambda f: (f / "S01" / "S01_V0_01.c3d").unlink())
+    cfg = write_config(tmp_path / "gone.yaml", {"data": {"source": "local", "local_path": str(gone)}})
+    run_snakemake(work, "-c1", "--configfile", "config/config.yaml", str(cfg), "--",
+                  "results/data/trial_sheet.csv", timeout=600)
+    sheet = pd.read_csv(work / "results/data/trial_sheet.csv")
+    assert sheet.loc[sheet["path"].str.endswith("S01/S01_V0_01.c3d"), "file_exists"].tolist() == [False]
+    assert sheet["file_exists"].sum() == len(sheet) - 1
+
+    # A malformed table stops the run at parse time, naming the folder and the problem.
+    broken = _broken(tiny, tmp_path, lambda f: (f / "trials.csv").unlink())
     cfg = write_config(tmp_path / "broken.yaml", {"data": {"source": "local", "local_path": str(broken)}})
     proc = run_snakemake(work, "-n", "--configfile", "config/config.yaml", str(cfg), check=False, timeout=300)
     out = proc.stdout + proc.stderr
     assert proc.returncode != 0
-    assert "data.source is local" in out and "S01/S01_V0_01.c3d" in out and "are missing" in out
+    assert "data.source is local" in out and "trials.csv: missing" in out

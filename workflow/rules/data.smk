@@ -51,11 +51,15 @@ if DATA_SOURCE == "synthetic":
 elif DATA_SOURCE == "local":
     DATASET_DIR = str(config["data"]["local_path"]).rstrip("/")
     try:
-        _LOCAL_TABLES = _check_dataset(DATASET_DIR)
+        # A trial file listed in trials.csv but missing is not fatal: the trial sheet marks it
+        # (file_exists) and the analysis records it in results/exp/excluded_trials.csv.
+        _LOCAL_TABLES = _check_dataset(DATASET_DIR, require_files=False)
     except _DatasetError as _exc:
         raise WorkflowError(f"data.source is local, data.local_path = {DATASET_DIR!r}: {_exc}") from None
     SUBJECTS = sorted(_LOCAL_TABLES.subjects["subject"])
-    DATASET_FILES = [f"{DATASET_DIR}/{f}" for f in _LOCAL_TABLES.trials["file"]]
+    DATASET_FILES = [
+        f"{DATASET_DIR}/{f}" for f in _LOCAL_TABLES.trials["file"] if f not in _LOCAL_TABLES.missing_files
+    ]
 
 else:  # figshare: results/dataset/ comes from rule adapt_figshare (figshare.smk)
     DATASET_DIR = "results/dataset"
