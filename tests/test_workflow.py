@@ -91,3 +91,16 @@ def test_two_clean_builds_give_identical_manifests(small_build, tmp_path):
     second = (work / "results" / "MANIFEST.sha256").read_text().splitlines()
     differing = sorted(set(first) ^ set(second))
     assert not differing, "files differ between clean builds:\n" + "\n".join(differing[:40])
+
+
+@pytest.mark.integration
+def test_report_shows_every_stage_with_captions(small_build, tmp_path):
+    """``snakemake --report`` (``make report``) builds a self-contained HTML report."""
+    report = tmp_path / "report.html"
+    run_snakemake(small_build, "--report", str(report), *_configs(), timeout=600)
+    html = report.read_text(errors="replace")
+    assert len(html) > 100_000
+    for needle in ("Experiment", "Simulation", "Experiment vs. model", "Provenance",
+                   "table1_vp_statistics.csv", "table2_gait_properties.csv", "provenance.json",
+                   "compare_grf.png"):
+        assert needle in html, needle
