@@ -188,6 +188,9 @@ simulation:
     k_vp: [0.05, 0.125]
     # Grid points per job (Snakemake's per-job start-up is about a second).
     chunk_size: 50
+    # Axes a chunk may span: its points share every other axis. Adding a value to an axis not listed
+    # here runs only new chunks; more axes allow bigger chunks (the SLURM profile uses more).
+    chunk_axes: [dz_m]
 
 # ---------------------------------------------------------------------------
 # Experiment vs. model (paper section 4.3, appendix figures A4-A6).

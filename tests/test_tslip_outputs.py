@@ -169,3 +169,22 @@ def test_a_base_gait_that_does_not_converge_is_recorded_and_the_stepdown_carries
     assert sd["status"].item() == f"base_gait_{bg.status}"
     assert (sd["step_status"].values == "not_run").all()
     assert list(table2(ds)["property"])[:2] == ["Duty factor", "Stance time"]
+
+
+def test_chunk_axes_pack_short_lines_and_keep_other_axes_stable():
+    grid = {"dz_m": [-0.1, -0.2], "r_vp_m": [0.2, 0.3], "theta_vp_deg": [-180.0, -170.0],
+            "speed_m_per_s": [5.0], "k_vp": [0.05, 0.1, 0.2], "chunk_size": 200}
+    lines = chunk_points(grid)  # default: one chunk per line of drop heights
+    assert len(lines) == 2 * 2 * 3 and all(len(p) == 2 for p in lines.values())
+    packed = chunk_points(dict(grid, chunk_axes=["dz_m", "k_vp", "theta_vp_deg"]))
+    assert len(packed) == 2  # one chunk per VP radius, each with 2 x 3 x 2 points
+    assert all({p[1] for p in pts} == {pts[0][1]} and len(pts) == 12 for pts in packed.values())
+    assert sorted(p for pts in packed.values() for p in pts) == sweep_points(grid)
+    # a new VP radius (not a chunk axis) only adds a chunk
+    grown = chunk_points(dict(grid, chunk_axes=["dz_m", "k_vp", "theta_vp_deg"], r_vp_m=[0.2, 0.3, 0.4]))
+    assert set(packed) < set(grown) and len(grown) == 3
+    # chunk_size still caps a chunk
+    small = chunk_points(dict(grid, chunk_axes=["dz_m", "k_vp", "theta_vp_deg"], chunk_size=5))
+    assert max(len(p) for p in small.values()) == 5 and len(small) == 2 * 3
+    with pytest.raises(ValueError, match="chunk_axes"):
+        chunk_points(dict(grid, chunk_axes=["bogus"]))

@@ -161,6 +161,13 @@ properties:
           speed_m_per_s: {type: array, minItems: 1, uniqueItems: true, items: {type: number, exclusiveMinimum: 0, maximum: 15}, description: Swept speeds (m/s).}
           k_vp: {type: array, minItems: 1, uniqueItems: true, items: {type: number, minimum: -10, maximum: 10}, description: Swept VP gains.}
           chunk_size: {type: integer, minimum: 1, maximum: 100000, description: Grid points per job., default: 50}
+          chunk_axes:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {enum: [dz_m, r_vp_m, theta_vp_deg, speed_m_per_s, k_vp]}
+            description: Sweep axes a chunk may span (its points share every other axis).
+            default: [dz_m]
   compare:
     type: object
     additionalProperties: false

@@ -1,10 +1,12 @@
 """Grid of the general sweep and its chunks (pure Python: imported by the Snakefile at parse time).
 
-A chunk holds the drop heights of one (VP radius, VP angle, speed, k_vp) line, at most
-``chunk_size`` of them, and is named by a hash of the grid points it holds -- not by list
-positions -- so adding a value to ``r_vp_m``, ``theta_vp_deg``, ``speed_m_per_s`` or ``k_vp`` adds
-new chunks and leaves the existing ones (and their files) untouched; adding a drop height
-changes the lines it extends.
+The points of a chunk share their values on every axis except the ``chunk_axes`` (default:
+only ``dz_m``, so a chunk is a piece of one line of drop heights at fixed VP radius, VP angle,
+speed and k_vp), at most ``chunk_size`` of them. A chunk is named by a hash of the grid points
+it holds -- not by list positions -- so adding a value to an axis that is not a chunk axis adds
+new chunks and leaves the existing ones (and their files) untouched; adding a value to a chunk
+axis changes the chunks it extends. More chunk axes make bigger chunks possible (fewer jobs, as
+a cluster wants) at the price of reruns when those lists grow.
 """
 
 from __future__ import annotations
@@ -33,26 +35,24 @@ def chunk_id(points: Sequence[Sequence[float]]) -> str:
 
 
 def chunk_points(sweep: Mapping[str, Any]) -> dict[str, list[tuple[float, ...]]]:
-    """Split the grid into chunks of ``chunk_size`` points keyed by :func:`chunk_id`.
+    """Split the grid into chunks of at most ``chunk_size`` points keyed by :func:`chunk_id`.
 
-    Each chunk is (a piece of) one line of drop heights at fixed ``(r_vp, theta_vp, speed,
-    k_vp)``, so all its points share one base gait; adding a value to any list but ``dz_m``
-    only creates new chunks, existing chunk ids stay the same.
+    Points are grouped by their values on the axes that are not in ``sweep["chunk_axes"]``
+    (default ``["dz_m"]``); each group, sorted, is cut into pieces of ``chunk_size``. Adding a
+    value to a list that is not a chunk axis only creates new chunks: existing chunk ids stay.
     """
     size = int(sweep["chunk_size"])
+    axes = list(sweep.get("chunk_axes", ["dz_m"]))
+    unknown = sorted(set(axes) - set(SWEEP_KEYS))
+    if unknown or not axes:
+        raise ValueError(f"chunk_axes must be a non-empty subset of {SWEEP_KEYS}, got {axes}")
+    fixed = [i for i, key in enumerate(SWEEP_KEYS) if key not in axes]
     groups: dict[tuple[float, ...], list[tuple[float, ...]]] = {}
     for p in sweep_points(sweep):
-        groups.setdefault((p[1], p[2], p[3]), []).append(p)
+        groups.setdefault(tuple(p[i] for i in fixed), []).append(p)
     chunks = {}
     for _, pts in sorted(groups.items()):
-        # chunk per (r_vp, theta_vp, speed, k_vp) line of drops, then by size
-        lines: dict[float, list] = {}
-        for p in pts:
-            lines.setdefault(p[4], []).append(p)
-        for _, line in sorted(lines.items()):
-            for start in range(0, len(line), size):
-                part = line[start:start + size]
-                chunks[chunk_id(part)] = part
+        for start in range(0, len(pts), size):
+            part = pts[start:start + size]
+            chunks[chunk_id(part)] = part
     return chunks
-
-

@@ -5,3 +5,6 @@ simulation:
     # scheduling, so on a cluster each chunk carries more gaits than the local default (50):
     # a sweep of tens of thousands of gaits becomes a few hundred jobs.
     chunk_size: 200
+    # ... and a chunk may span drop heights, VP gains and VP angles (points of one chunk share
+    # speed and VP radius), so that short lines of drop heights are packed into one job too.
+    chunk_axes: [dz_m, k_vp, theta_vp_deg]
