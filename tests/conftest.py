@@ -78,3 +78,17 @@ def small_build(tmp_path_factory) -> Path:
     work = copy_project(tmp_path_factory.mktemp("build1") / "proj")
     run_snakemake(work, "-c2", "--workflow-profile", "workflow/profiles/default", *small_configs(), timeout=1800)
     return work
+
+
+@pytest.fixture()
+def fake(monkeypatch):
+    """A fake figshare (API v2 and ndownloader) on 127.0.0.1, for the downloader and its rules."""
+    from test_figshare_download import FakeFigshare
+
+    # Never send test traffic through a proxy.
+    for var in ("http_proxy", "HTTP_PROXY", "https_proxy", "HTTPS_PROXY", "all_proxy", "ALL_PROXY"):
+        monkeypatch.delenv(var, raising=False)
+    monkeypatch.setenv("NO_PROXY", "127.0.0.1,localhost")
+    server = FakeFigshare()
+    yield server
+    server.close()

@@ -189,17 +189,6 @@ class FakeFigshare:
 
 
 @pytest.fixture()
-def fake(monkeypatch):
-    # Never send test traffic through a proxy.
-    for var in ("http_proxy", "HTTP_PROXY", "https_proxy", "HTTPS_PROXY", "all_proxy", "ALL_PROXY"):
-        monkeypatch.delenv(var, raising=False)
-    monkeypatch.setenv("NO_PROXY", "127.0.0.1,localhost")
-    server = FakeFigshare()
-    yield server
-    server.close()
-
-
-@pytest.fixture()
 def sleeps(monkeypatch):
     """Record the backoff delays instead of waiting."""
     delays: list[float] = []

@@ -37,16 +37,6 @@ def project(tmp_path):
     return work
 
 
-@pytest.fixture()
-def fake(monkeypatch):
-    for var in ("http_proxy", "HTTP_PROXY", "https_proxy", "HTTPS_PROXY", "all_proxy", "ALL_PROXY"):
-        monkeypatch.delenv(var, raising=False)
-    monkeypatch.setenv("NO_PROXY", "127.0.0.1,localhost")
-    server = FakeFigshare()
-    yield server
-    server.close()
-
-
 def figshare_config(fake: FakeFigshare, **changes) -> dict:
     section = {
         "api_url": f"{fake.base}/v2",

@@ -96,6 +96,23 @@ def _trajectories(base, sd, kvp, sweep, *, sim):
     return fig
 
 
+def _plot_steps(ax, d, name, steps, *, lw_first: float) -> None:
+    """Draw ``name`` over normalised stance for each step of ``steps`` that has data.
+
+    Step -1 blue, step 0 dark solid, step 1 dark dashed, later steps grey (thin); steps -1..1
+    get line width ``lw_first``.
+    """
+    for s in steps:
+        if s not in d["step"].values:
+            continue
+        y = d[name].sel(step=s).values
+        if not np.any(np.isfinite(y)):
+            continue
+        c, ls = (_BLUE, "-") if s < 0 else (_DARK, "-") if s == 0 else \
+            (_DARK, "--") if s == 1 else (_GRAY, "-")
+        ax.plot(d["sample"].values * 100, y, color=c, ls=ls, lw=1.0 if s > 1 else lw_first)
+
+
 def _per_step_panels(sd, names, ylabels, title_steps=range(-1, 16)):
     dzs = list(sd["dz"].values)
     fig, axes = plt.subplots(len(dzs), len(names), figsize=(4 * len(names), 2.3 * len(dzs)),
@@ -104,15 +121,7 @@ def _per_step_panels(sd, names, ylabels, title_steps=range(-1, 16)):
         d = sd.sel(dz=dz)
         for col, name in enumerate(names):
             ax = axes[row, col]
-            for s in title_steps:
-                if s not in d["step"].values:
-                    continue
-                y = d[name].sel(step=s).values
-                if not np.any(np.isfinite(y)):
-                    continue
-                c, ls = (_BLUE, "-") if s < 0 else (_DARK, "-") if s == 0 else \
-                    (_DARK, "--") if s == 1 else (_GRAY, "-")
-                ax.plot(d["sample"].values * 100, y, color=c, ls=ls, lw=1.0 if s > 1 else 1.5)
+            _plot_steps(ax, d, name, title_steps, lw_first=1.5)
             ax.set_ylabel(f"{ylabels[col]}\ndz {dz * 100:+.0f} cm", fontsize=8)
     for col in range(len(names)):
         axes[-1, col].set_xlabel("stance (%)")
@@ -132,15 +141,7 @@ def _grf_impulses(base, sd, kvp, sweep, *, sim):
         d = sd.sel(dz=dz)
         for col, name in enumerate(("grf_x_bw", "grf_z_bw")):
             ax = axes[row, col]
-            for s in range(-1, 16):
-                if s not in d["step"].values:
-                    continue
-                y = d[name].sel(step=s).values
-                if not np.any(np.isfinite(y)):
-                    continue
-                c, ls = (_BLUE, "-") if s < 0 else (_DARK, "-") if s == 0 else \
-                    (_DARK, "--") if s == 1 else (_GRAY, "-")
-                ax.plot(d["sample"].values * 100, y, color=c, ls=ls, lw=1.0)
+            _plot_steps(ax, d, name, range(-1, 16), lw_first=1.0)
             ax.set_ylabel(("Fx" if col == 0 else "Fz") + f" (BW)\ndz {dz * 100:+.0f} cm", fontsize=8)
         steps = d["step"].values
         axes[row, 2].plot(steps, d["impulse_net_x_norm"].values, ".-", color=_DARK, lw=0.7)
