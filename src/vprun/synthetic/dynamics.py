@@ -18,10 +18,17 @@ Units: SI.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
 import numpy as np
+from numba import njit
 from scipy.integrate import solve_ivp
+from scipy.integrate._ivp import common as _ivp_common
+from scipy.integrate._ivp.lsoda import LsodaDenseOutput as _LsodaDenseOutput
+from scipy.integrate._odepack import lsoda as _lsoda_step
+
+_OdeSolution = _ivp_common.OdeSolution
 
 from vprun import constants
 
@@ -194,30 +201,65 @@ def stance_cop_x(t, /, *, stance: StanceSpec):
     return stance.cop_x_td + stance.cop_travel * s
 
 
-def simulate_stance(
-    state_td,
-    /,
-    *,
-    stance: StanceSpec,
-    rtol: float = 1e-9,
-    atol: float = 1e-11,
-    method: str = "LSODA",
-):
-    """Integrate m a = GRF + m g over one stance.
+def _stance_parameters(stance: StanceSpec) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The stance's constants as arrays for :func:`_stance_rhs` (SI).
 
-    Parameters
-    ----------
-    state_td : array_like, shape (4,)
-        (x, z, vx, vz) of the CoM at ``stance.t_td`` (m, m/s).
+    Returns ``(p, b, w)``: ``p`` the scalars (see :data:`_P_NAMES`), ``b`` the scatter
+    coefficients (rad) and ``w = (k + 2) pi`` their angular frequencies in stance phase.
+    """
+    p = np.array(
+        [
+            stance.t_td,
+            stance.duration,
+            stance.amplitude_n,
+            stance.skew,
+            stance.cop_x_td,
+            stance.cop_travel,
+            stance.cop_z,
+            stance.vp_x,
+            stance.vp_z,
+            stance.impact_n,
+            stance.impact_s,
+            stance.impact_angle,
+            stance.impact_swing,
+            stance.scatter_notch,
+            stance.mass_kg,
+        ],
+        dtype=float,
+    )
+    b = np.array([float(v) for v in stance.scatter], dtype=float)
+    w = np.array([(k + 2) * math.pi for k in range(b.size)], dtype=float)
+    return p, b, w
 
-    Returns
-    -------
-    scipy OdeSolution
-        Dense solution on [t_td, t_to]; ``sol(t)`` gives (4, n).
+
+#: Order of the scalars in the ``p`` array of :func:`_stance_rhs`.
+_P_NAMES = (
+    "t_td",
+    "duration",
+    "amplitude_n",
+    "skew",
+    "cop_x_td",
+    "cop_travel",
+    "cop_z",
+    "vp_x",
+    "vp_z",
+    "impact_n",
+    "impact_s",
+    "impact_angle",
+    "impact_swing",
+    "scatter_notch",
+    "mass_kg",
+)
+
+
+def stance_rhs_python(stance: StanceSpec):
+    """Right-hand side ``f(t, y) -> [vx, vz, ax, az]`` of one stance, in plain Python (reference).
+
+    A scalar copy of :func:`stance_force` (numpy overhead per call would dominate); the compiled
+    :func:`_stance_rhs` repeats it operation by operation, and tests check that the two give the
+    same bits and that both agree with :func:`stance_force`.
     """
     m = stance.mass_kg
-    # Scalar copy of stance_force for the integrator (numpy overhead per call would
-    # dominate the generation time); tests check both against each other.
     t_td, dur, amp, kappa = stance.t_td, stance.duration, stance.amplitude_n, stance.skew
     cx0, travel, cz, vpx, vpz = (
         stance.cop_x_td,
@@ -255,11 +297,206 @@ def simulate_stance(
             fz += bump * math.cos(direction)
         return [y[2], y[3], fx / m, fz / m - G]
 
+    return rhs
+
+
+_PI = math.pi
+_TAPER0, _TAPER1 = SCATTER_TAPER
+_NOTCH0, _NOTCH1 = SCATTER_NOTCH
+#: The exponent of the impact bump sin^2, passed to the compiled function at run time: Python's
+#: ``x ** 2`` calls the C library's pow(x, 2.0), which differs from x * x in the last bit for about
+#: one x in a thousand; with a literal 2.0 LLVM would replace the pow call by x * x.
+_SQUARE = 2.0
+
+
+@njit(cache=True)
+def _stance_rhs(t, y, p, b, w, square):  # pragma: no cover - compiled; tests compare it with the reference
+    """Compiled :func:`stance_rhs_python`: ``(vx, vz, ax, az)`` at time ``t`` (s), state ``y``."""
+    t_td, dur, amp, kappa = p[0], p[1], p[2], p[3]
+    cx0, travel, cz, vpx, vpz = p[4], p[5], p[6], p[7], p[8]
+    imp, tau, imp_angle, imp_swing, notch, m = p[9], p[10], p[11], p[12], p[13], p[14]
+    s = min(max((t - t_td) / dur, 0.0), 1.0)
+    ps = _PI * s
+    fz = amp * math.sin(ps) * (1.0 + 2.0 * kappa * math.cos(ps))
+    delta = 0.0
+    if b.size > 0 and s > _TAPER0:
+        for k in range(b.size):
+            delta += b[k] * math.sin(w[k] * s)
+        u = min((s - _TAPER0) / (_TAPER1 - _TAPER0), 1.0)
+        delta *= u * u * (3.0 - 2.0 * u)
+        if notch >= 0:
+            u = min(max((abs(s - notch) - _NOTCH0) / (_NOTCH1 - _NOTCH0), 0.0), 1.0)
+            delta *= u * u * (3.0 - 2.0 * u)
+    theta = math.atan2(y[0] + vpx - (cx0 + travel * s), y[1] + vpz - cz) + delta
+    fx = fz * math.tan(theta)
+    tp = t - t_td
+    if 0.0 <= tp <= tau:
+        bump = imp * math.pow(math.sin(_PI * tp / tau), square)
+        direction = imp_angle + imp_swing * math.sin(2.0 * _PI * tp / tau)
+        fx += bump * math.sin(direction)
+        fz += bump * math.cos(direction)
+    # a tuple, not an array: numba boxes a returned array far more slowly (LSODA takes either)
+    return y[2], y[3], fx / m, fz / m - G
+
+
+class _LazyInterpolants(Sequence):
+    """The LSODA step interpolants of :func:`_lsoda_dense`, built when first evaluated.
+
+    Item ``i`` is the ``scipy.integrate._ivp.lsoda.LsodaDenseOutput`` that solve_ivp builds for
+    step ``i`` (the same Nordsieck array, rescaled the same way); most steps are never evaluated.
+    """
+
+    def __init__(self, n: int):
+        self._n = n
+        self._steps = []  # (t_old, t, h, h_last, order, next_order, Nordsieck entries)
+        self._built = {}
+
+    def append(self, step) -> None:
+        self._steps.append(step)
+
+    def pop(self) -> None:
+        self._steps.pop()
+
+    def __len__(self) -> int:
+        return len(self._steps)
+
+    def __getitem__(self, i):
+        if isinstance(i, slice):
+            return [self[k] for k in range(*i.indices(len(self)))]
+        i = range(len(self))[i]
+        out = self._built.get(i)
+        if out is None:
+            t_old, t, h, h_last, order, next_order, entries = self._steps[i]
+            yh = np.reshape(entries, (self._n, order + 1), order="F").copy()
+            if next_order < order:
+                # the last column is not updated when the order decreases: rescale it to h
+                yh[:, -1] *= (h / h_last) ** order
+            out = self._built[i] = _LsodaDenseOutput(t_old, t, h, order, yh)
+        return out
+
+
+class _LsodaSolution(_OdeSolution):
+    """``scipy.integrate.OdeSolution`` of LSODA steps, evaluated group by group as scipy does.
+
+    scipy's ``__call__`` groups the sorted times by step with one Python iteration per time;
+    this one finds the groups with numpy and then does, per group, scipy's arithmetic
+    (``LsodaDenseOutput._call_impl``) on the same interpolant, so the values are the same bits.
+    """
+
+    def __call__(self, t):
+        t = np.asarray(t)
+        if t.ndim == 0:
+            return self._call_single(t)
+        order = np.argsort(t)
+        reverse = np.empty_like(order)
+        reverse[order] = np.arange(order.shape[0])
+        t_sorted = t[order]
+        segments = np.searchsorted(self.ts_sorted, t_sorted, side=self.side)
+        segments -= 1
+        segments[segments < 0] = 0
+        segments[segments > self.n_segments - 1] = self.n_segments - 1
+        starts = np.flatnonzero(np.r_[True, segments[1:] != segments[:-1]])
+        ends = np.r_[starts[1:], segments.size]
+        ys = [
+            self.interpolants[segments[a]]._call_impl(t_sorted[a:b])
+            for a, b in zip(starts.tolist(), ends.tolist())
+        ]
+        return np.hstack(ys)[:, reverse]
+
+
+def _lsoda_dense(fun, t0: float, t1: float, y0, *, rtol: float, atol: float, args=()):
+    """Dense LSODA solution on [t0, t1]: what ``solve_ivp(..., method="LSODA", dense_output=True)`` returns.
+
+    The same calls into scipy's LSODA (one step per call, not past ``t1``) and the same step
+    interpolants, without solve_ivp's per-step Python layers and building an interpolant only
+    where the solution is evaluated; ``fun(t, y, *args)`` goes to LSODA as it is (a compiled
+    function is called without a Python wrapper). Tests check that the solution equals
+    solve_ivp's bit for bit.
+
+    Returns
+    -------
+    scipy OdeSolution
+    """
+    t0, t1 = float(t0), float(t1)
+    y = np.asarray(y0, dtype=float).copy()
+    n = y.size
+    rtol, atol = _ivp_common.validate_tol(rtol, atol, n)
+    # as scipy.integrate._ode.lsoda.reset for jt = 2 (no Jacobian, full): orders 12 and 5,
+    # at most 500 steps a call, first and largest step chosen by LSODA
+    rwork = np.zeros(max(20 + (12 + 4) * n, 22 + (5 + 4) * n + n * n))
+    iwork = np.zeros(20 + n, dtype=np.int32)
+    iwork[5], iwork[7], iwork[8] = 500, 12, 5
+    rwork[0] = t1  # itask 5: never step past t1
+    state_doubles = np.zeros(240)
+    state_ints = np.zeros(48, dtype=np.int32)
+    ts, interpolants = [t0], _LazyInterpolants(n)
+    t, istate = t0, 1
+    while True:
+        y, t_new, istate = _lsoda_step(
+            fun, y, t, t1, rtol, atol, 5, istate, rwork, iwork,
+            _no_jacobian, 2, args, 1, (), state_doubles, state_ints,
+        )  # fmt: skip
+        if istate < 0:
+            raise RuntimeError(f"stance integration failed: LSODA istate {istate}")
+        istate = 2
+        t_old, t = t, t_new
+        # what LSODA._dense_output_impl reads: order and step of the last step, the Nordsieck array
+        order = iwork[13]
+        interpolants.append(
+            (t_old, t, rwork[11], rwork[10], order, iwork[14], rwork[20 : 20 + (order + 1) * n].copy())
+        )
+        if len(ts) > 1 and ts[-1] == t:
+            interpolants.pop()
+        else:
+            ts.append(t)
+        if t - t1 >= 0:
+            return _LsodaSolution(np.array(ts), interpolants, alt_segment=True)
+
+
+def _no_jacobian():  # pragma: no cover - LSODA computes the Jacobian by differences (jt = 2)
+    return None
+
+
+def simulate_stance(
+    state_td,
+    /,
+    *,
+    stance: StanceSpec,
+    rtol: float = 1e-9,
+    atol: float = 1e-11,
+    compiled: bool = True,
+):
+    """Integrate m a = GRF + m g over one stance (LSODA).
+
+    Parameters
+    ----------
+    state_td : array_like, shape (4,)
+        (x, z, vx, vz) of the CoM at ``stance.t_td`` (m, m/s).
+    compiled : bool
+        True: the compiled right-hand side :func:`_stance_rhs` through :func:`_lsoda_dense`;
+        False: the reference, :func:`stance_rhs_python` through ``scipy.integrate.solve_ivp``.
+        Both give the same bits.
+
+    Returns
+    -------
+    scipy OdeSolution
+        Dense solution on [t_td, t_to]; ``sol(t)`` gives (4, n).
+    """
+    if compiled:
+        return _lsoda_dense(
+            _stance_rhs,
+            stance.t_td,
+            stance.t_to,
+            state_td,
+            rtol=rtol,
+            atol=atol,
+            args=(*_stance_parameters(stance), _SQUARE),
+        )
     res = solve_ivp(
-        rhs,
+        stance_rhs_python(stance),
         (stance.t_td, stance.t_to),
         np.asarray(state_td, dtype=float),
-        method=method,
+        method="LSODA",
         rtol=rtol,
         atol=atol,
         dense_output=True,
