@@ -94,11 +94,24 @@ def time_maps(config: Path) -> dict:
 
 def time_max_drop() -> dict:
     """Time of the largest-recoverable-drop search for the default and the appendix setting."""
+    from vprun.settings import ModelSettings, StudiesSettings
     from vprun.studies.controller import largest_recoverable_drop, setting_name
-    from vprun.tslip.configure import base_gait_from_config
+    from vprun.tslip.configure import solve_model_base_gait
 
     sim = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["simulation"]
-    base = base_gait_from_config(sim)
+    model = ModelSettings.from_config(sim)
+    studies = StudiesSettings.from_config(sim)
+    base = solve_model_base_gait(model)
+
+    def max_drop(setting):
+        return largest_recoverable_drop(
+            base,
+            model,
+            setting,
+            max_drop=studies.max_drop,
+            recovery_tol=studies.stepdown.recovery_tol,
+        )
+
     c = sim["controller"]
     default = {
         k: c[k]
@@ -117,11 +130,11 @@ def time_max_drop() -> dict:
         "speed_reference": "fixed",
         "k_xdot0_ratio_at_10cm": 0.5,
     }
-    largest_recoverable_drop(base, sim, appendix)  # JIT warm-up
+    max_drop(appendix)  # JIT warm-up
     out = {}
     for label, s in (("default", default), ("appendix", appendix)):
         t0 = time.perf_counter()
-        drop, n = largest_recoverable_drop(base, sim, s)
+        drop, n = max_drop(s)
         out[f"max_drop_{label}"] = {
             "setting": setting_name(s),
             "max_drop_m": drop,

@@ -44,11 +44,12 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from vprun.settings import ControllerScheduleSettings, ModelSettings, StepdownSettings
 from vprun.tslip.datasets import (
-    base_gait_from_config,
-    controller_from_config,
-    limits_from_config,
-    solver_from_config,
+    drop_controller,
+    fall_limits,
+    solve_model_base_gait,
+    solver_settings,
     stepdown_dataset,
 )
 from vprun.tslip.engine import SolverSettings, integrate_stance
@@ -58,22 +59,24 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def _gait(sim, base, dz, engine, n_samples=None):
+    model = ModelSettings.from_config(sim)
+    stepdown = StepdownSettings.from_config(sim["stepdown"])
     run = simulate_stepdown(
         base,
         dz=dz,
-        n_steps=int(sim["stepdown"]["n_steps"]),
-        controller=controller_from_config(sim, dz),
-        settings=solver_from_config(sim, engine=engine),
-        limits=limits_from_config(sim),
-        n_samples=int(sim["n_normalised"]) if n_samples is None else n_samples,
+        n_steps=int(stepdown.n_steps),
+        controller=drop_controller(ControllerScheduleSettings.from_config(sim["controller"]), dz),
+        settings=solver_settings(model, engine=engine),
+        limits=fall_limits(model),
+        n_samples=int(model.n_normalised) if n_samples is None else n_samples,
     )
-    ds = stepdown_dataset(run, base, sim)
+    ds = stepdown_dataset(run, base, model, stepdown)
     return run, ds
 
 
 def takeoff_errors(run, sim) -> dict[str, float]:
     """Take-off-state error of each stance of ``run`` against 1e-14 references (see module doc)."""
-    t_max = limits_from_config(sim).max_stance_time_s
+    t_max = fall_limits(ModelSettings.from_config(sim)).max_stance_time_s
     ref = SolverSettings(rtol=1e-14, atol=1e-14, engine="reference")
     fast14 = SolverSettings(rtol=1e-14, atol=1e-14, engine="fast")
     err, floor = [], []
@@ -159,7 +162,7 @@ def main() -> None:
     load_before = os.getloadavg()[0]
     # JIT warm-up (loads numba's on-disk cache or compiles)
     t0 = time.perf_counter()
-    base = base_gait_from_config(sim)
+    base = solve_model_base_gait(ModelSettings.from_config(sim))
     _gait(sim, base, -0.1, "fast")
     warm = time.perf_counter() - t0
 
@@ -188,7 +191,7 @@ def main() -> None:
     )
 
     t0 = time.perf_counter()
-    base2 = base_gait_from_config(copy.deepcopy(sim))
+    base2 = solve_model_base_gait(ModelSettings.from_config(copy.deepcopy(sim)))
     for dz in sim["stepdown"]["dz_m"]:
         _gait(sim, base2, float(dz), "fast")
     paper_set_s = time.perf_counter() - t0

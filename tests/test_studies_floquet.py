@@ -12,6 +12,7 @@ import yaml
 from conftest import ROOT
 
 from vprun.outputs import write_netcdf
+from vprun.settings import ControllerScheduleSettings, ModelSettings
 from vprun.studies.floquet import (
     OPEN_LOOP_STATE,
     closed_loop_jacobian,
@@ -19,13 +20,15 @@ from vprun.studies.floquet import (
     floquet_dataset,
     open_loop_jacobian,
 )
-from vprun.tslip.configure import base_gait_from_config, controller_from_config
+from vprun.tslip.configure import drop_controller, solve_model_base_gait
 from vprun.tslip.control import ControllerSettings
 from vprun.tslip.gait import step
 from vprun.tslip.recovery import geometric_rate
 from vprun.tslip.stepdown import apex_deviations, simulate_stepdown
 
 SIM = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["simulation"]
+MODEL = ModelSettings.from_config(SIM)
+SCHEDULE = ControllerScheduleSettings.from_config(SIM["controller"])
 APPENDIX = ControllerSettings(
     k_vp=0.125, trunk_measure="apex_angle_change", k_xdot=0.25, k_xdot0=0.125
 )
@@ -33,7 +36,7 @@ APPENDIX = ControllerSettings(
 
 @pytest.fixture(scope="module")
 def base():
-    bg = base_gait_from_config(SIM)
+    bg = solve_model_base_gait(MODEL)
     assert bg.status == "ok"
     return bg
 
@@ -96,7 +99,7 @@ def test_closed_loop_multipliers_predict_the_decay_of_a_small_perturbation(
 
 
 def test_floquet_dataset_layout_and_units(base, tmp_path):
-    ctrl = controller_from_config(SIM, -0.1)
+    ctrl = drop_controller(SCHEDULE, -0.1)
     ds = floquet_dataset(base, ctrl)
     assert list(ds["loop"].values) == ["open", "closed"]
     assert list(ds["state"].values) == list(closed_loop_state_names(ctrl))

@@ -11,6 +11,12 @@ import yaml
 from conftest import ROOT
 
 from vprun.outputs import write_netcdf
+from vprun.settings import (
+    ControllerScheduleSettings,
+    ModelSettings,
+    StudiesSettings,
+    SweepSettings,
+)
 from vprun.studies.claims import (
     CLAIMS_COLUMNS,
     claims_verdict,
@@ -28,7 +34,7 @@ from vprun.studies.maps import MAPS, combine_maps, map_part_dataset
 from vprun.studies.scan import combine_scan, max_drop_dataset, scan_part_dataset
 from vprun.studies.sweep import chunk_points, sweep_points
 from vprun.studies.sweep_run import combine_sweep, sweep_chunk_dataset
-from vprun.tslip.configure import base_gait_from_config
+from vprun.tslip.configure import solve_model_base_gait
 
 SIM = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["simulation"]
 APPENDIX = {
@@ -38,11 +44,44 @@ APPENDIX = {
     "k_xdot_at_10cm": 0.25,
     "k_xdot0_ratio_at_10cm": 0.5,
 }
+MODEL = ModelSettings.from_config(SIM)
+STUDIES = StudiesSettings.from_config(SIM)
+
+
+def _evaluate(base, sim, settings, dzs):
+    studies = StudiesSettings.from_config(sim)
+    return evaluate_settings(
+        base,
+        ModelSettings.from_config(sim),
+        settings,
+        dzs,
+        stepdown=studies.stepdown,
+        max_drop=studies.max_drop,
+        claims=studies.claims,
+    )
+
+
+def _drop(base, setting):
+    return largest_recoverable_drop(
+        base,
+        MODEL,
+        setting,
+        max_drop=STUDIES.max_drop,
+        recovery_tol=STUDIES.stepdown.recovery_tol,
+    )
+
+
+def _chunks(sweep):
+    return chunk_points(SweepSettings.from_config(sweep))
+
+
+def _points(sweep):
+    return sweep_points(SweepSettings.from_config(sweep))
 
 
 @pytest.fixture(scope="module")
 def base():
-    bg = base_gait_from_config(SIM)
+    bg = solve_model_base_gait(MODEL)
     assert bg.status == "ok"
     return bg
 
@@ -55,13 +94,13 @@ def _units(ds):
 
 def test_vp_held_fixed_without_k_xdot0_recovers_at_least_40cm(base):
     setting = {**APPENDIX, "k_vp": 0.0, "k_xdot0_ratio_at_10cm": 0.0, "k_xdot0_ratio_at_40cm": 0.0}
-    drop, n = largest_recoverable_drop(base, SIM, setting)
+    drop, n = _drop(base, setting)
     assert drop >= 0.40
     assert n >= 1
 
 
 def test_appendix_controller_cannot_recover_30cm(base):
-    drop, n = largest_recoverable_drop(base, SIM, APPENDIX)
+    drop, n = _drop(base, APPENDIX)
     assert 0.19 <= drop < 0.30  # -20 cm recovers, -30 cm falls (trunk forward limit)
     assert n <= 8  # bisection to 1 cm between 0 and -0.60 m
     assert abs(drop * 100 - round(drop * 100)) < 1e-9  # whole centimetres
@@ -76,10 +115,11 @@ def test_scan_part_combine_choice_and_claims(base, tmp_path):
         k_xdot_at_10cm=[0.25],
         k_xdot0_ratio_at_10cm=[0.0, 0.5],
     )
-    settings = scan_settings(sim["k_vp_scan"])
+    studies = StudiesSettings.from_config(sim)
+    settings = scan_settings(studies.k_vp_scan)
     assert len(settings) == 2 * 2 * 2
     dzs = sim["stepdown"]["dz_m"]
-    results = evaluate_settings(base, sim, settings, dzs)
+    results = _evaluate(base, sim, settings, dzs)
     # settings whose speed reference cannot act (ratio 0) give the very same gaits
     same = [
         r for r in results if r.setting["k_xdot0_ratio_at_10cm"] == 0 and r.setting["k_vp"] == 0
@@ -87,7 +127,11 @@ def test_scan_part_combine_choice_and_claims(base, tmp_path):
     assert len({setting_name(r.setting) for r in same}) == 1
     assert len({r.max_drop_m for r in same}) == 1
     part = scan_part_dataset(results, dzs, within_steps=20)
-    scan = combine_scan([part], sim)
+    scan = combine_scan(
+        [part],
+        within_steps=studies.k_vp_scan.within_steps,
+        recovery_tol=studies.stepdown.recovery_tol,
+    )
     assert scan["recovery_status"].dims == (
         "trunk_measure",
         "k_vp",
@@ -111,12 +155,12 @@ def test_scan_part_combine_choice_and_claims(base, tmp_path):
         )
         < 0.30
     )
-    md = max_drop_dataset(scan, sim)
+    md = max_drop_dataset(scan, studies.max_drop, recovery_tol=studies.stepdown.recovery_tol)
     assert md["max_drop_m"].attrs["units"] == "m" and "dz_m" not in md.dims
     write_netcdf(scan, tmp_path / "scan.nc")
     write_netcdf(md, tmp_path / "max_drop.nc")
     with xr.open_dataset(tmp_path / "scan.nc") as back:
-        table = recovery_claims_table(back.load(), sim)
+        table = recovery_claims_table(back.load(), studies.claims)
     assert (
         list(table.columns)
         == CLAIMS_COLUMNS
@@ -138,7 +182,7 @@ def test_scan_part_combine_choice_and_claims(base, tmp_path):
     # the appendix controller: the paper's step-1 numbers at -10 cm within 15 %, but -30 cm falls
     assert appendix["step1_residual"] < 0.15 and not appendix["recovers_all_four"]
     assert appendix["worst_recovery_step"] == -1
-    verdict = claims_verdict(table, sim)
+    verdict = claims_verdict(table, studies.claims)
     assert verdict["n_settings"] == len(table)
     front = pareto_front(table)
     assert (front["worst_recovery_step"] >= 0).all()
@@ -156,8 +200,16 @@ def test_stability_maps_have_one_panel_per_map(base):
         n_steps=40,
         parts=2,
     )
-    parts = [map_part_dataset(sim, name, p, base=base) for name in MAPS for p in range(2)]
-    sm = combine_maps(parts, sim)
+    studies = StudiesSettings.from_config(sim)
+    schedule = ControllerScheduleSettings.from_config(sim["controller"])
+    parts = [
+        map_part_dataset(
+            MODEL, schedule, studies.stepdown, studies.stability_map, name, p, base=base
+        )
+        for name in MAPS
+        for p in range(2)
+    ]
+    sm = combine_maps(parts, studies.stability_map, recovery_tol=studies.stepdown.recovery_tol)
     assert sm["drop_radius_status"].dims == ("dz_m", "r_vp_m")
     assert sm["drop_share_status"].dims == ("dz_m", "drop_share_k_xdot0_share")
     assert sm["kvp_kxdot_status"].dims == ("kvp_kxdot_k_vp", "kvp_kxdot_k_xdot")
@@ -185,8 +237,9 @@ def test_no_sweep_axis_fails_at_every_value_but_one():
     }
     sim["sweep"] = sweep
     sim["stepdown"]["n_steps"] = 60
-    chunks = [sweep_chunk_dataset(p, sim) for p in chunk_points(sweep).values()]
-    ds = combine_sweep(chunks, sweep)
+    stepdown = StudiesSettings.from_config(sim).stepdown
+    chunks = [sweep_chunk_dataset(p, MODEL, stepdown) for p in _chunks(sweep).values()]
+    ds = combine_sweep(chunks, SweepSettings.from_config(sweep))
     assert ds["recovery_status"].sizes == {
         "dz_m": 1,
         "r_vp_m": 1,
@@ -210,7 +263,7 @@ def test_no_sweep_axis_fails_at_every_value_but_one():
     fall = ds["failed_step"].where(st == "fell")
     assert (st.sel(theta_vp_offset_deg=0.0) == "recovered").any()
     assert np.unique(fall.values[np.isfinite(fall.values)]).size >= 3
-    assert len(sweep_points(sweep)) == 3 * 2 * 2 * 2
+    assert len(_points(sweep)) == 3 * 2 * 2 * 2
 
 
 def test_chunk_ids_depend_on_points_not_list_positions():
@@ -222,16 +275,16 @@ def test_chunk_ids_depend_on_points_not_list_positions():
         "k_vp": [0.1],
         "chunk_size": 10,
     }
-    before = chunk_points(sweep)
+    before = _chunks(sweep)
     grown = dict(sweep, k_vp=[0.05, 0.1], r_vp_m=[0.3, 0.2])  # new values, also in front
-    after = chunk_points(grown)
+    after = _chunks(grown)
     assert set(before) <= set(after)  # existing chunks keep their identity
-    new_points = set(sweep_points(grown)) - set(sweep_points(sweep))
+    new_points = set(_points(grown)) - set(_points(sweep))
     assert {p for k in set(after) - set(before) for p in after[k]} == new_points
-    assert chunk_points(dict(sweep, dz_m=[-0.2, -0.1])) == before
-    assert sorted(p for pts in after.values() for p in pts) == sweep_points(grown)
+    assert _chunks(dict(sweep, dz_m=[-0.2, -0.1])) == before
+    assert sorted(p for pts in after.values() for p in pts) == _points(grown)
     # a string axis keeps the identity of the chunks of its other values
-    more = chunk_points(dict(sweep, speed_reference=["fixed", "previous_apex"]))
+    more = _chunks(dict(sweep, speed_reference=["fixed", "previous_apex"]))
     assert set(before) <= set(more)
 
 
@@ -244,33 +297,37 @@ def test_chunk_axes_pack_short_lines_and_keep_other_axes_stable():
         "k_vp": [0.05, 0.1, 0.2],
         "chunk_size": 200,
     }
-    lines = chunk_points(grid)  # default: one chunk per line of drop heights
+    lines = _chunks(grid)  # default: one chunk per line of drop heights
     assert len(lines) == 2 * 2 * 3 and all(len(p) == 2 for p in lines.values())
     axes = ["dz_m", "k_vp", "theta_vp_offset_deg"]
-    packed = chunk_points(dict(grid, chunk_axes=axes))
+    packed = _chunks(dict(grid, chunk_axes=axes))
     assert len(packed) == 2  # one chunk per VP radius, each with 2 x 3 x 2 points
     assert all({p[1] for p in pts} == {pts[0][1]} and len(pts) == 12 for pts in packed.values())
-    assert sorted(p for pts in packed.values() for p in pts) == sweep_points(grid)
-    grown = chunk_points(dict(grid, chunk_axes=axes, r_vp_m=[0.2, 0.3, 0.4]))
+    assert sorted(p for pts in packed.values() for p in pts) == _points(grid)
+    grown = _chunks(dict(grid, chunk_axes=axes, r_vp_m=[0.2, 0.3, 0.4]))
     assert set(packed) < set(grown) and len(grown) == 3
-    small = chunk_points(dict(grid, chunk_axes=axes, chunk_size=5))
+    small = _chunks(dict(grid, chunk_axes=axes, chunk_size=5))
     assert max(len(p) for p in small.values()) == 5 and len(small) == 2 * 3
     with pytest.raises(ValueError, match="chunk_axes"):
-        chunk_points(dict(grid, chunk_axes=["bogus"]))
+        _chunks(dict(grid, chunk_axes=["bogus"]))
 
 
 def test_config_default_controller_is_the_scan_choice(base):
-    settings = scan_settings(SIM["k_vp_scan"])
+    settings = scan_settings(STUDIES.k_vp_scan)
     dzs = SIM["stepdown"]["dz_m"]
     parts = [
         scan_part_dataset(
-            evaluate_settings(base, SIM, [s for s in settings if s["trunk_measure"] == m], dzs),
+            _evaluate(base, SIM, [s for s in settings if s["trunk_measure"] == m], dzs),
             dzs,
             within_steps=20,
         )
         for m in SIM["k_vp_scan"]["trunk_measures"]
     ]
-    scan = combine_scan(parts, SIM)
+    scan = combine_scan(
+        parts,
+        within_steps=STUDIES.k_vp_scan.within_steps,
+        recovery_tol=STUDIES.stepdown.recovery_tol,
+    )
     c = SIM["controller"]
     default = {
         k: c[k]

@@ -9,8 +9,9 @@ import pytest
 import yaml
 from conftest import ROOT
 
+from vprun.settings import ControllerScheduleSettings, ModelSettings
+from vprun.tslip.configure import drop_controller, solve_model_base_gait
 from vprun.tslip.control import ControllerSettings, leg_angle_gains
-from vprun.tslip.datasets import base_gait_from_config, controller_from_config
 from vprun.tslip.engine import SolverSettings
 from vprun.tslip.gait import apex_return_map, solve_base_gait, step
 from vprun.tslip.model import FallLimits, TSLIPParams
@@ -18,11 +19,13 @@ from vprun.tslip.quantities import step_quantities
 from vprun.tslip.stepdown import recovery_step, simulate_stepdown
 
 SIM = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["simulation"]
+MODEL = ModelSettings.from_config(SIM)
+SCHEDULE = ControllerScheduleSettings.from_config(SIM["controller"])
 
 
 @pytest.fixture(scope="module")
 def base():
-    bg = base_gait_from_config(SIM)
+    bg = solve_model_base_gait(MODEL)
     assert bg.status == "ok", bg.reason
     return bg
 
@@ -100,8 +103,8 @@ def test_leg_angle_gains_follow_the_appendix():
 
 
 def test_stepdown_controllers_are_blind_in_step_0_and_react_in_step_1(base):
-    appendix = controller_from_config(
-        SIM,
+    appendix = drop_controller(
+        SCHEDULE,
         -0.1,
         k_vp=0.125,
         trunk_measure="apex_angle_change",
@@ -119,7 +122,7 @@ def test_stepdown_controllers_are_blind_in_step_0_and_react_in_step_1(base):
 
 def test_default_controller_recovers_the_10cm_drop_within_15_steps(base):
     run = simulate_stepdown(
-        base, dz=-0.1, n_steps=40, controller=controller_from_config(SIM, -0.1), n_samples=0
+        base, dz=-0.1, n_steps=40, controller=drop_controller(SCHEDULE, -0.1), n_samples=0
     )
     assert run.status == "ok"
     rec = recovery_step(run, base.apex, tol=SIM["stepdown"]["recovery_tol"])

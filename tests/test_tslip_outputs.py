@@ -12,13 +12,14 @@ from conftest import ROOT
 
 from vprun.outputs import write_netcdf
 from vprun.provenance import netcdf_provenance
+from vprun.settings import ControllerScheduleSettings, ModelSettings, StepdownSettings
 from vprun.tslip.datasets import (
     PER_STEP_COLUMNS,
     base_gait_dataset,
-    base_gait_from_config,
     base_gait_from_dataset,
     combine_stepdown,
-    controller_from_config,
+    drop_controller,
+    solve_model_base_gait,
     stepdown_dataset,
     stepdown_per_step_table,
     stepdown_recovery_table,
@@ -28,6 +29,14 @@ from vprun.tslip.figures import FIGURES, make_figure
 from vprun.tslip.stepdown import simulate_stepdown
 
 SIM = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["simulation"]
+
+
+def _controller(sim, dz):
+    return drop_controller(ControllerScheduleSettings.from_config(sim["controller"]), dz)
+
+
+def _stepdown(sim):
+    return StepdownSettings.from_config(sim["stepdown"])
 
 
 @pytest.fixture(scope="module")
@@ -41,17 +50,17 @@ def small_sim():
 @pytest.fixture(scope="module")
 def results(small_sim, tmp_path_factory):
     out = tmp_path_factory.mktemp("sim")
-    bg = base_gait_from_config(small_sim)
-    base_ds = base_gait_dataset(bg, small_sim)
+    bg = solve_model_base_gait(ModelSettings.from_config(small_sim))
+    base_ds = base_gait_dataset(bg, ModelSettings.from_config(small_sim))
     write_netcdf(base_ds, out / "base.nc", provenance=netcdf_provenance(small_sim))
     with xr.open_dataset(out / "base.nc") as ds:
-        base = base_gait_from_dataset(ds.load(), small_sim)
+        base = base_gait_from_dataset(ds.load(), ModelSettings.from_config(small_sim))
     parts = []
     for dz in small_sim["stepdown"]["dz_m"]:
-        run = simulate_stepdown(
-            base, dz=dz, n_steps=6, controller=controller_from_config(small_sim, dz)
+        run = simulate_stepdown(base, dz=dz, n_steps=6, controller=_controller(small_sim, dz))
+        parts.append(
+            stepdown_dataset(run, base, ModelSettings.from_config(small_sim), _stepdown(small_sim))
         )
-        parts.append(stepdown_dataset(run, base, small_sim))
     sd = combine_stepdown(parts)
     write_netcdf(sd, out / "stepdown.nc", provenance=netcdf_provenance(small_sim))
     return {"dir": out, "base": base_ds, "stepdown": sd}
@@ -88,9 +97,14 @@ def test_stepdown_status_per_gait_is_stored(results):
     # reason and step are stored
     sim = copy.deepcopy(SIM)
     sim["controller"].update(k_vp=0.125, k_xdot0_ratio_at_10cm=0.5, k_xdot0_ratio_at_40cm=0.3)
-    base = base_gait_from_dataset(results["base"], sim)
-    run = simulate_stepdown(base, dz=-0.4, n_steps=6, controller=controller_from_config(sim, -0.4))
-    d = stepdown_dataset(run, base, {**sim, "stepdown": {**sim["stepdown"], "n_steps": 6}})
+    base = base_gait_from_dataset(results["base"], ModelSettings.from_config(sim))
+    run = simulate_stepdown(base, dz=-0.4, n_steps=6, controller=_controller(sim, -0.4))
+    d = stepdown_dataset(
+        run,
+        base,
+        ModelSettings.from_config(sim),
+        StepdownSettings(n_steps=6, recovery_tol=SIM["stepdown"]["recovery_tol"]),
+    )
     assert d["status"].item() == "fall" and d["recovery_status"].item() == "fell"
     fs = int(d["failed_step"])
     assert int(d["fall_step"]) == fs
@@ -146,7 +160,12 @@ def test_tables_have_the_issue_columns(results):
 
 @pytest.mark.parametrize("name", sorted(FIGURES))
 def test_figures_are_drawn(results, name, small_sim):
-    fig = make_figure(name, base=results["base"], stepdown=results["stepdown"], sim=small_sim)
+    fig = make_figure(
+        name,
+        base=results["base"],
+        stepdown=results["stepdown"],
+        model=ModelSettings.from_config(small_sim),
+    )
     assert len(fig.axes) >= 1
     assert np.isfinite(fig.get_size_inches()).all()
 
@@ -155,17 +174,17 @@ def test_a_base_gait_that_does_not_converge_is_recorded_and_the_stepdown_carries
     sim = copy.deepcopy(SIM)
     sim["base_gait"]["trunk_excursion_deg"] = 40.0  # no periodic gait has this excursion
     sim["stepdown"]["n_steps"] = 3
-    bg = base_gait_from_config(sim)
+    bg = solve_model_base_gait(ModelSettings.from_config(sim))
     assert bg.status != "ok"
-    ds = base_gait_dataset(bg, sim)
+    ds = base_gait_dataset(bg, ModelSettings.from_config(sim))
     write_netcdf(ds, tmp_path / "base.nc")
     with xr.open_dataset(tmp_path / "base.nc") as stored:
         assert stored["status"].item() == bg.status
         assert stored["status_reason"].item() != "none"
-        base = base_gait_from_dataset(stored.load(), sim)
+        base = base_gait_from_dataset(stored.load(), ModelSettings.from_config(sim))
     assert base.status != "ok"
-    run = simulate_stepdown(base, dz=-0.1, n_steps=3, controller=controller_from_config(sim, -0.1))
-    sd = stepdown_dataset(run, base, sim)
+    run = simulate_stepdown(base, dz=-0.1, n_steps=3, controller=_controller(sim, -0.1))
+    sd = stepdown_dataset(run, base, ModelSettings.from_config(sim), _stepdown(sim))
     write_netcdf(sd, tmp_path / "sd.nc")
     assert sd["status"].item() == f"base_gait_{bg.status}"
     assert (sd["step_status"].values == "not_run").all()

@@ -9,7 +9,8 @@ import pytest
 import yaml
 from conftest import ROOT
 
-from vprun.tslip.configure import base_gait_from_config, controller_from_config
+from vprun.settings import ControllerScheduleSettings, ModelSettings
+from vprun.tslip.configure import drop_controller, solve_model_base_gait
 from vprun.tslip.control import (
     ControllerMemory,
     ControllerReference,
@@ -22,12 +23,14 @@ from vprun.tslip.recovery import geometric_rate, recovery_measure, steps_below
 from vprun.tslip.stepdown import GaitRun, ground_heights, simulate_stepdown
 
 SIM = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["simulation"]
+MODEL = ModelSettings.from_config(SIM)
+SCHEDULE = ControllerScheduleSettings.from_config(SIM["controller"])
 TOL = SIM["stepdown"]["recovery_tol"]
 
 
 @pytest.fixture(scope="module")
 def base():
-    bg = base_gait_from_config(SIM)
+    bg = solve_model_base_gait(MODEL)
     assert bg.status == "ok"
     return bg
 
@@ -46,7 +49,7 @@ def test_steps_below_and_geometric_rate_on_known_sequences():
 
 
 def test_statuses_recovered_fell_not_settled(base):
-    ctrl = controller_from_config(SIM, -0.1)
+    ctrl = drop_controller(SCHEDULE, -0.1)
     rec = recovery_measure(
         simulate_stepdown(base, dz=-0.1, n_steps=60, controller=ctrl, n_samples=0),
         base.apex,
@@ -92,7 +95,7 @@ def test_ground_heights_of_step_and_pothole():
 
 @pytest.mark.parametrize("dz", [0.01, 0.02, 0.05, 0.08, 0.10])
 def test_a_step_up_is_never_a_fall_because_of_the_terrain_change(base, dz):
-    ctrl = controller_from_config(SIM, dz)
+    ctrl = drop_controller(SCHEDULE, dz)
     run = simulate_stepdown(base, dz=dz, n_steps=60, controller=ctrl, n_samples=0)
     # without the step-up placement the foot would start below the new ground (for dz > 2.6 cm)
     naive = step(
@@ -117,7 +120,7 @@ def test_a_step_up_is_never_a_fall_because_of_the_terrain_change(base, dz):
 
 
 def test_pothole_lands_back_on_the_level_ground(base):
-    ctrl = controller_from_config(SIM, -0.1)
+    ctrl = drop_controller(SCHEDULE, -0.1)
     run = simulate_stepdown(
         base, dz=-0.1, n_steps=40, controller=ctrl, n_samples=0, terrain="pothole", pothole_steps=1
     )
@@ -163,8 +166,8 @@ def test_speed_references_follow_their_definitions(base):
 
 def test_speed_references_give_different_gaits_only_with_k_xdot0(base):
     def final(ref, ratio):
-        c = controller_from_config(
-            SIM, -0.1, speed_reference=ref, k_vp=0.125, k_xdot0_ratio_at_10cm=ratio
+        c = drop_controller(
+            SCHEDULE, -0.1, speed_reference=ref, k_vp=0.125, k_xdot0_ratio_at_10cm=ratio
         )
         return simulate_stepdown(base, dz=-0.1, n_steps=8, controller=c, n_samples=0).steps[-1].apex
 
@@ -174,7 +177,7 @@ def test_speed_references_give_different_gaits_only_with_k_xdot0(base):
 
 
 def test_vp_angle_offset_applies_from_step_0(base):
-    ctrl = controller_from_config(SIM, -0.1)
+    ctrl = drop_controller(SCHEDULE, -0.1)
     run = simulate_stepdown(
         base, dz=0.0, n_steps=3, controller=ctrl, n_samples=0, theta_vp_offset=math.radians(2.0)
     )

@@ -15,8 +15,10 @@ attribute          class                                config
 ``model``          :class:`ModelSettings`               ``simulation.model``, ``base_gait``,
                                                         ``solver``, ``falls``, ``n_normalised``
 ``controller``     :class:`ControllerScheduleSettings`  ``simulation.controller``
-``studies``        :class:`StudiesSettings`             ``simulation.stepdown``, ``k_vp_scan``,
-                                                        ``sweep``
+``studies``        :class:`StudiesSettings`             ``simulation.stepdown``, ``terrain``,
+                                                        ``k_vp_scan``, ``max_drop``,
+                                                        ``claims``, ``floquet``,
+                                                        ``stability_map``, ``sweep``
 ``comparison``     :class:`ComparisonSettings`          ``compare``
 =================  ===================================  ===================================
 
@@ -29,32 +31,57 @@ every object is immutable and hashable.
 
 from __future__ import annotations
 
+import importlib
 from collections.abc import Mapping
 from dataclasses import MISSING, dataclass, fields
 from types import MappingProxyType
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from vprun.experiment.stance_analysis import AnalysisSettings
-from vprun.experiment.trial import PreprocessSettings
-from vprun.synthetic.spec import SyntheticSettings
+from vprun.studies.sweep import SweepSettings
 from vprun.tslip.engine import SolverSettings
+
+if TYPE_CHECKING:
+    from vprun.experiment.stance_analysis import AnalysisSettings
+    from vprun.experiment.trial import PreprocessSettings
+    from vprun.synthetic.spec import SyntheticSettings
+
+# The stages' own settings classes, imported when first asked for: a simulation job that
+# imports this module does not load the experiment's packages.
+_LAZY = {
+    "AnalysisSettings": "vprun.experiment.stance_analysis",
+    "PreprocessSettings": "vprun.experiment.trial",
+    "SyntheticSettings": "vprun.synthetic.spec",
+}
+
+
+def __getattr__(name: str) -> Any:
+    if name in _LAZY:
+        return getattr(importlib.import_module(_LAZY[name]), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
 
 __all__ = [
     "AnalysisSettings",
     "BaseGaitSettings",
+    "ClaimsSettings",
     "ComparisonSettings",
     "ControllerScheduleSettings",
     "DataSettings",
     "FallSettings",
+    "FloquetSettings",
     "KvpScanSettings",
+    "MaxDropSettings",
     "ModelSettings",
     "PreprocessSettings",
     "Settings",
     "SolverSettings",
+    "StabilityMapSettings",
     "StatisticsSettings",
     "StepdownSettings",
     "StudiesSettings",
     "SweepSettings",
+    "SyntheticSettings",
+    "TerrainSettings",
 ]
 
 
@@ -124,7 +151,7 @@ class DataSettings:
             source=str(data["source"]),
             local_path=None if data.get("local_path") is None else str(data["local_path"]),
             figshare=_frozen(dict(data.get("figshare", {}))),
-            synthetic=SyntheticSettings.from_config(dict(synthetic)),
+            synthetic=__getattr__("SyntheticSettings").from_config(dict(synthetic)),
         )
 
 
@@ -269,14 +296,108 @@ class ControllerScheduleSettings:
     k_xdot_at_40cm: float
     k_xdot0_ratio_at_40cm: float
 
+    @classmethod
+    def from_config(cls, controller: Mapping[str, Any]) -> ControllerScheduleSettings:
+        """From ``simulation.controller`` (``speed_reference`` defaults to ``fixed``)."""
+        return _section(cls, {"speed_reference": "fixed", **controller}, "simulation.controller")
+
 
 @dataclass(frozen=True)
 class StepdownSettings:
-    """Step-down runs (config ``simulation.stepdown``); drops in m, negative down."""
+    """Step-down runs (config ``simulation.stepdown``); drops in m, negative down.
 
-    dz_m: tuple[float, ...]
+    ``dz_m`` is empty in a job that simulates one drop (its height comes from the wildcard, so
+    the list of drops is not among its parameters).
+    """
+
     n_steps: int
     recovery_tol: float
+    dz_m: tuple[float, ...] = ()
+
+    @classmethod
+    def from_config(cls, stepdown: Mapping[str, Any]) -> StepdownSettings:
+        return _section(cls, stepdown, "simulation.stepdown")
+
+
+@dataclass(frozen=True)
+class TerrainSettings:
+    """Terrain shapes besides the step-down (config ``simulation.terrain``).
+
+    Attributes
+    ----------
+    step_up_clearance_m : float
+        On a higher ground the leg is flattened so that the foot is this far above the new
+        ground at apex (m).
+    pothole_steps : int
+        Steps the runner spends in the pothole before the ground comes back up.
+    pothole_dz_m : float
+        Depth of the pothole (m, negative down).
+    """
+
+    step_up_clearance_m: float = 0.001
+    pothole_steps: int = 1
+    pothole_dz_m: float = -0.10
+
+    @classmethod
+    def from_config(cls, terrain: Mapping[str, Any] | None) -> TerrainSettings:
+        """From ``simulation.terrain`` (or the part of it a rule passes); absent keys default."""
+        return _section(cls, terrain or {}, "simulation.terrain")
+
+
+@dataclass(frozen=True)
+class MaxDropSettings:
+    """The largest-recoverable-drop search (config ``simulation.max_drop``); drops in m."""
+
+    lowest_m: float
+    resolution_m: float
+    n_steps: int
+
+    @classmethod
+    def from_config(cls, max_drop: Mapping[str, Any]) -> MaxDropSettings:
+        return _section(cls, max_drop, "simulation.max_drop")
+
+
+@dataclass(frozen=True)
+class ClaimsSettings:
+    """The verdict on the paper's recovery claim (config ``simulation.claims``)."""
+
+    dz_m: float
+    within_steps: int
+    max_step1_residual: float
+
+    @classmethod
+    def from_config(cls, claims: Mapping[str, Any]) -> ClaimsSettings:
+        return _section(cls, claims, "simulation.claims")
+
+
+@dataclass(frozen=True)
+class FloquetSettings:
+    """The linearised apex return map (config ``simulation.floquet``)."""
+
+    fd_step: float
+    gain_dz_m: float
+
+    @classmethod
+    def from_config(cls, floquet: Mapping[str, Any]) -> FloquetSettings:
+        return _section(cls, floquet, "simulation.floquet")
+
+
+@dataclass(frozen=True)
+class StabilityMapSettings:
+    """The stability maps (config ``simulation.stability_map``); drops and radii in m."""
+
+    dz_m: tuple[float, ...]
+    r_vp_m: tuple[float, ...]
+    k_xdot0_share: tuple[float, ...]
+    k_vp: tuple[float, ...]
+    k_xdot: tuple[float, ...]
+    kvp_kxdot_dz_m: float
+    n_steps: int
+    parts: int = 1
+
+    @classmethod
+    def from_config(cls, stability_map: Mapping[str, Any]) -> StabilityMapSettings:
+        return _section(cls, stability_map, "simulation.stability_map")
 
 
 @dataclass(frozen=True)
@@ -285,43 +406,41 @@ class KvpScanSettings:
 
     k_vp: tuple[float, ...]
     trunk_measures: tuple[str, ...]
-    speed_references: tuple[str, ...]
-    k_xdot_at_10cm: tuple[float, ...]
-    k_xdot0_ratio_at_10cm: tuple[float, ...]
     within_steps: int
+    speed_references: tuple[str, ...] = ("fixed",)
+    k_xdot_at_10cm: tuple[float, ...] = (0.25,)
+    k_xdot0_ratio_at_10cm: tuple[float, ...] = (0.5,)
 
-
-@dataclass(frozen=True)
-class SweepSettings:
-    """The general sweep (config ``simulation.sweep``): one value list per swept parameter."""
-
-    dz_m: tuple[float, ...]
-    r_vp_m: tuple[float, ...]
-    theta_vp_offset_deg: tuple[float, ...]
-    speed_m_per_s: tuple[float, ...]
-    k_vp: tuple[float, ...]
-    trunk_measure: tuple[str, ...]
-    speed_reference: tuple[str, ...]
-    k_xdot_at_10cm: tuple[float, ...]
-    k_xdot0_ratio_at_10cm: tuple[float, ...]
-    chunk_size: int
-    chunk_axes: tuple[str, ...]
+    @classmethod
+    def from_config(cls, k_vp_scan: Mapping[str, Any]) -> KvpScanSettings:
+        return _section(cls, k_vp_scan, "simulation.k_vp_scan")
 
 
 @dataclass(frozen=True)
 class StudiesSettings:
-    """The studies on the model: step-downs, the k_vp scan and the sweep."""
+    """The studies on the model: step-downs and their terrain, the k_vp scan, the largest
+    recoverable drop, the claims' verdict, the Floquet analysis, the stability maps and the sweep."""
 
     stepdown: StepdownSettings
+    terrain: TerrainSettings
     k_vp_scan: KvpScanSettings
+    max_drop: MaxDropSettings
+    claims: ClaimsSettings
+    floquet: FloquetSettings
+    stability_map: StabilityMapSettings
     sweep: SweepSettings
 
     @classmethod
     def from_config(cls, simulation: Mapping[str, Any]) -> StudiesSettings:
         return cls(
-            stepdown=_section(StepdownSettings, simulation["stepdown"], "simulation.stepdown"),
-            k_vp_scan=_section(KvpScanSettings, simulation["k_vp_scan"], "simulation.k_vp_scan"),
-            sweep=_section(SweepSettings, simulation["sweep"], "simulation.sweep"),
+            stepdown=StepdownSettings.from_config(simulation["stepdown"]),
+            terrain=TerrainSettings.from_config(simulation.get("terrain")),
+            k_vp_scan=KvpScanSettings.from_config(simulation["k_vp_scan"]),
+            max_drop=MaxDropSettings.from_config(simulation["max_drop"]),
+            claims=ClaimsSettings.from_config(simulation["claims"]),
+            floquet=FloquetSettings.from_config(simulation["floquet"]),
+            stability_map=StabilityMapSettings.from_config(simulation["stability_map"]),
+            sweep=SweepSettings.from_config(simulation["sweep"]),
         )
 
 
@@ -344,6 +463,9 @@ class Settings:
     @classmethod
     def from_config(cls, config: Mapping[str, Any]) -> Settings:
         """Build every stage's settings from a validated config (``vprun.config``)."""
+        from vprun.experiment.stance_analysis import AnalysisSettings
+        from vprun.experiment.trial import PreprocessSettings
+
         sim = config["simulation"]
         analysis = config["analysis"]
         return cls(
@@ -356,9 +478,7 @@ class Settings:
                 analysis["stats_conditions"], config["stats"]
             ),
             model=ModelSettings.from_config(sim),
-            controller=_section(
-                ControllerScheduleSettings, sim["controller"], "simulation.controller"
-            ),
+            controller=ControllerScheduleSettings.from_config(sim["controller"]),
             studies=StudiesSettings.from_config(sim),
             comparison=ComparisonSettings.from_config(config["compare"]),
         )

@@ -4,7 +4,7 @@
 # Every rule gets only the keys of config["simulation"] it uses, so a changed simulation key reruns
 # only the simulation jobs that depend on it (e.g. a new sweep value reruns no step-down job).
 from vprun.studies.maps import MAPS
-from vprun.studies.sweep import chunk_points
+from vprun.studies.sweep import SweepSettings, chunk_points
 
 SIM = config["simulation"]
 
@@ -57,7 +57,7 @@ SIM_FLOQUET = {k: SIM[k] for k in _SIM_BASE_KEYS + ("controller", "floquet")}
 SIM_POTHOLE = {**SIM_ONE_DROP, "terrain": SIM["terrain"]}
 SIM_MEASURES = list(SIM["k_vp_scan"]["trunk_measures"])
 SIM_DZ = {f"{float(v):.2f}": float(v) for v in SIM["stepdown"]["dz_m"]}
-SIM_CHUNKS = chunk_points(SIM["sweep"])
+SIM_CHUNKS = chunk_points(SweepSettings.from_config(SIM["sweep"]))
 # Each figure rule gets only the NetCDF files that its figure plots.
 SIM_FIGURE_INPUTS = {
     "sim_trajectories": ("base", "stepdown"),

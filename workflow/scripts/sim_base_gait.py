@@ -3,11 +3,13 @@
 from vprun.logs import script_logging
 from vprun.outputs import write_netcdf
 from vprun.provenance import netcdf_provenance
-from vprun.tslip.datasets import base_gait_dataset, base_gait_from_config
+from vprun.settings import ModelSettings
+from vprun.tslip.datasets import base_gait_dataset, solve_model_base_gait
 
 with script_logging(snakemake.log[0]) as log:
     sim = snakemake.params.sim
-    bg = base_gait_from_config(sim)
+    model = ModelSettings.from_config(sim)
+    bg = solve_model_base_gait(model)
     log.info(
         "base gait %s: residual %.3g, leg angle %.4f rad, excursion %.6f rad",
         bg.status,
@@ -15,4 +17,6 @@ with script_logging(snakemake.log[0]) as log:
         bg.theta_l,
         bg.excursion,
     )
-    write_netcdf(base_gait_dataset(bg, sim), snakemake.output.nc, provenance=netcdf_provenance(sim))
+    write_netcdf(
+        base_gait_dataset(bg, model), snakemake.output.nc, provenance=netcdf_provenance(sim)
+    )

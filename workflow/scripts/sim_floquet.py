@@ -5,22 +5,25 @@ import xarray as xr
 from vprun.logs import script_logging
 from vprun.outputs import write_netcdf
 from vprun.provenance import netcdf_provenance
+from vprun.settings import ControllerScheduleSettings, FloquetSettings, ModelSettings
 from vprun.studies.floquet import floquet_dataset
-from vprun.tslip.configure import controller_from_config, limits_from_config, solver_from_config
+from vprun.tslip.configure import drop_controller, fall_limits, solver_settings
 from vprun.tslip.datasets import base_gait_from_dataset
 
 with script_logging(snakemake.log[0]) as log:
     sim = snakemake.params.sim
+    model = ModelSettings.from_config(sim)
+    schedule = ControllerScheduleSettings.from_config(sim["controller"])
+    fl = FloquetSettings.from_config(sim["floquet"])
     with xr.open_dataset(snakemake.input.base) as ds:
-        base = base_gait_from_dataset(ds.load(), sim)
-    fl = sim["floquet"]
-    ctrl = controller_from_config(sim, float(fl["gain_dz_m"]))
+        base = base_gait_from_dataset(ds.load(), model)
+    ctrl = drop_controller(schedule, float(fl.gain_dz_m))
     out = floquet_dataset(
         base,
         ctrl,
-        settings=solver_from_config(sim),
-        limits=limits_from_config(sim),
-        h=float(fl["fd_step"]),
+        settings=solver_settings(model),
+        limits=fall_limits(model),
+        h=float(fl.fd_step),
     )
     log.info(
         "|multipliers| open %s closed %s",

@@ -5,6 +5,7 @@ import xarray as xr
 from vprun.logs import script_logging
 from vprun.outputs import write_netcdf
 from vprun.provenance import netcdf_provenance
+from vprun.settings import KvpScanSettings, MaxDropSettings, StepdownSettings
 from vprun.studies.scan import combine_scan, max_drop_dataset
 
 with script_logging(snakemake.log[0]) as log:
@@ -15,7 +16,12 @@ with script_logging(snakemake.log[0]) as log:
             ds = ds.load()
         ds.attrs = {k: v for k, v in ds.attrs.items() if not k.startswith("provenance_")}
         parts.append(ds)
-    scan = combine_scan(parts, sim)
+    tol = StepdownSettings.from_config(sim["stepdown"]).recovery_tol
+    scan = combine_scan(
+        parts,
+        within_steps=KvpScanSettings.from_config(sim["k_vp_scan"]).within_steps,
+        recovery_tol=tol,
+    )
     log.info(
         "chosen: %s (largest recoverable drop %.2f m, worst convergence rate %.4f)",
         scan.attrs["chosen_name"],
@@ -24,5 +30,7 @@ with script_logging(snakemake.log[0]) as log:
     )
     write_netcdf(scan, snakemake.output.nc, provenance=netcdf_provenance(sim))
     write_netcdf(
-        max_drop_dataset(scan, sim), snakemake.output.max_drop, provenance=netcdf_provenance(sim)
+        max_drop_dataset(scan, MaxDropSettings.from_config(sim["max_drop"]), recovery_tol=tol),
+        snakemake.output.max_drop,
+        provenance=netcdf_provenance(sim),
     )

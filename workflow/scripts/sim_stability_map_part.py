@@ -5,15 +5,31 @@ import xarray as xr
 from vprun.logs import script_logging
 from vprun.outputs import write_netcdf
 from vprun.provenance import netcdf_provenance
+from vprun.settings import (
+    ControllerScheduleSettings,
+    ModelSettings,
+    StabilityMapSettings,
+    StepdownSettings,
+)
 from vprun.studies.maps import map_part_dataset
 from vprun.tslip.datasets import base_gait_from_dataset
 
 with script_logging(snakemake.log[0]) as log:
     sim = snakemake.params.sim
     name, part = snakemake.params.map_part.rsplit("_", 1)
+    model = ModelSettings.from_config(sim)
     with xr.open_dataset(snakemake.input.base) as ds:
-        base = base_gait_from_dataset(ds.load(), sim)
-    out = map_part_dataset(sim, name, int(part), base=base, log=log)
+        base = base_gait_from_dataset(ds.load(), model)
+    out = map_part_dataset(
+        model,
+        ControllerScheduleSettings.from_config(sim["controller"]),
+        StepdownSettings.from_config(sim["stepdown"]),
+        StabilityMapSettings.from_config(sim["stability_map"]),
+        name,
+        int(part),
+        base=base,
+        log=log,
+    )
     log.info("map %s part %s: %d gaits", name, part, out.attrs["n_gaits"])
     write_netcdf(
         out,

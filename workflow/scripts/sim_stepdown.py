@@ -5,31 +5,43 @@ import xarray as xr
 from vprun.logs import script_logging
 from vprun.outputs import write_netcdf
 from vprun.provenance import netcdf_provenance
+from vprun.settings import (
+    ControllerScheduleSettings,
+    ModelSettings,
+    StepdownSettings,
+    TerrainSettings,
+)
 from vprun.tslip.datasets import (
     base_gait_from_dataset,
-    controller_from_config,
-    limits_from_config,
-    solver_from_config,
+    drop_controller,
+    fall_limits,
+    solver_settings,
     stepdown_dataset,
 )
 from vprun.tslip.stepdown import simulate_stepdown
 
 with script_logging(snakemake.log[0]) as log:
     sim = snakemake.params.sim
+    model = ModelSettings.from_config(sim)
+    schedule = ControllerScheduleSettings.from_config(sim["controller"])
+    stepdown = StepdownSettings.from_config(sim["stepdown"])
+    terrain = TerrainSettings.from_config(sim["terrain"])
     dz = float(snakemake.params.dz)
     with xr.open_dataset(snakemake.input.base) as ds:
-        base = base_gait_from_dataset(ds.load(), sim)
+        base = base_gait_from_dataset(ds.load(), model)
     run = simulate_stepdown(
         base,
         dz=dz,
-        n_steps=int(sim["stepdown"]["n_steps"]),
-        controller=controller_from_config(sim, dz),
-        settings=solver_from_config(sim),
-        limits=limits_from_config(sim),
-        n_samples=int(sim["n_normalised"]),
-        step_up_clearance=float(sim["terrain"]["step_up_clearance_m"]),
+        n_steps=int(stepdown.n_steps),
+        controller=drop_controller(schedule, dz),
+        settings=solver_settings(model),
+        limits=fall_limits(model),
+        n_samples=int(model.n_normalised),
+        step_up_clearance=float(terrain.step_up_clearance_m),
     )
     log.info("dz %+.2f m: %s %s (step %s)", dz, run.status, run.reason, run.failed_step)
     write_netcdf(
-        stepdown_dataset(run, base, sim), snakemake.output.nc, provenance=netcdf_provenance(sim)
+        stepdown_dataset(run, base, model, stepdown),
+        snakemake.output.nc,
+        provenance=netcdf_provenance(sim),
     )

@@ -5,6 +5,7 @@ import xarray as xr
 
 from vprun.logs import script_logging
 from vprun.plotting import save_figure
+from vprun.settings import ClaimsSettings, StepdownSettings
 from vprun.studies.figures import make_figure
 
 with script_logging(snakemake.log[0]):
@@ -16,5 +17,11 @@ with script_logging(snakemake.log[0]):
         else:
             with xr.open_dataset(path) as ds:
                 data[key] = ds.load()
-    fig = make_figure(snakemake.params.figure, sim=snakemake.params.sim, **data)
+    sim = snakemake.params.sim
+    fig = make_figure(
+        snakemake.params.figure,
+        stepdown=StepdownSettings.from_config(sim["stepdown"]),
+        claims=ClaimsSettings.from_config(sim["claims"]) if "claims" in sim else None,
+        **data,
+    )
     save_figure(fig, [snakemake.output.png, snakemake.output.pdf])

@@ -5,6 +5,7 @@ import time
 from vprun.logs import script_logging
 from vprun.outputs import write_netcdf
 from vprun.provenance import netcdf_provenance
+from vprun.settings import ModelSettings, StepdownSettings
 from vprun.studies.sweep_run import sweep_chunk_dataset
 from vprun.tslip.engine import compile_kernels
 
@@ -12,7 +13,10 @@ with script_logging(snakemake.log[0]) as log:
     compile_kernels()  # loads numba's cache (rule numba_warmup wrote it)
     log.info("start-up: %.2f s CPU (interpreter, imports, numba cache)", time.process_time())
     points = [tuple(p) for p in snakemake.params.points]
-    ds = sweep_chunk_dataset(points, snakemake.params.sim)
+    sim = snakemake.params.sim
+    ds = sweep_chunk_dataset(
+        points, ModelSettings.from_config(sim), StepdownSettings.from_config(sim["stepdown"])
+    )
     log.info(
         "chunk %s: %d points, %.2f s CPU in all",
         snakemake.wildcards.chunk,

@@ -25,6 +25,7 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
+from vprun.settings import ClaimsSettings
 from vprun.studies.controller import REPRESENTATIVE_MEASURES, SETTING_KEYS, setting_name
 from vprun.tslip.control import SPEED_REFERENCES
 
@@ -44,9 +45,9 @@ CLAIMS_COLUMNS = [
 ]
 
 
-def recovery_claims_table(scan: xr.Dataset, sim: Mapping[str, Any]) -> pd.DataFrame:
+def recovery_claims_table(scan: xr.Dataset, claims: ClaimsSettings) -> pd.DataFrame:
     """One row per scanned setting (columns :data:`CLAIMS_COLUMNS`), sorted by name."""
-    within = int(sim["claims"]["within_steps"])
+    within = int(claims.within_steps)
     stacked = scan.stack(setting=list(SETTING_KEYS))
     rows = []
     for i in range(stacked.sizes["setting"]):
@@ -95,16 +96,16 @@ def pareto_front(table: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(front, columns=table.columns).reset_index(drop=True)
 
 
-def claims_verdict(table: pd.DataFrame, sim: Mapping[str, Any]) -> dict[str, Any]:
+def claims_verdict(table: pd.DataFrame, claims: ClaimsSettings) -> dict[str, Any]:
     """Numbers of the verdict: the settings that satisfy both, else the best of each side."""
-    fit_max = float(sim["claims"]["max_step1_residual"])
+    fit_max = float(claims.max_step1_residual)
     fits = table["step1_residual"] <= fit_max
     both = table[fits & table["recovers_all_four"]]
     rec = table[table["recovers_all_four"]]
     out: dict[str, Any] = {
         "n_settings": int(len(table)),
         "max_step1_residual": fit_max,
-        "within_steps": int(sim["claims"]["within_steps"]),
+        "within_steps": int(claims.within_steps),
         "n_fit": int(fits.sum()),
         "n_recover_all_four": int(table["recovers_all_four"].sum()),
         "n_both": int(len(both)),

@@ -1,6 +1,6 @@
 """Controller settings, their evaluation over the step-downs, and the largest recoverable drop.
 
-A *setting* is a set of overrides of ``simulation.controller`` (:data:`SETTING_KEYS`); the
+A *setting* is a value for each of :data:`SETTING_KEYS` (the controller of a scan point); the
 leg-gain settings are given by their -10 cm values and follow the appendix's schedule to -40 cm
 (:data:`vprun.tslip.configure.LEG_GAIN_SCHEDULE`). The VP law held fixed is ``k_vp = 0``.
 
@@ -21,7 +21,15 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
-from vprun.tslip.configure import controller_from_config, limits_from_config, solver_from_config
+from vprun.settings import (
+    ClaimsSettings,
+    ControllerScheduleSettings,
+    KvpScanSettings,
+    MaxDropSettings,
+    ModelSettings,
+    StepdownSettings,
+)
+from vprun.tslip.configure import controller_schedule, drop_controller, fall_limits, solver_settings
 from vprun.tslip.gait import BaseGait
 from vprun.tslip.quantities import step_quantities
 from vprun.tslip.recovery import RecoveryMeasure, recovery_measure
@@ -69,14 +77,18 @@ PAPER_STEP1 = {
 }
 
 
-def scan_settings(scan: Mapping[str, Any]) -> list[dict[str, Any]]:
-    """All settings of ``simulation.k_vp_scan`` (grid over :data:`SETTING_KEYS`)."""
+#: a setting: a value for each of :data:`SETTING_KEYS` (floats, and str for the two readings)
+Setting = Mapping[str, float | str]
+
+
+def scan_settings(scan: KvpScanSettings) -> list[dict[str, float | str]]:
+    """All settings of the k_vp scan (grid over :data:`SETTING_KEYS`)."""
     lists = {
-        "trunk_measure": list(scan["trunk_measures"]),
-        "k_vp": [float(v) for v in scan["k_vp"]],
-        "speed_reference": list(scan.get("speed_references", ["fixed"])),
-        "k_xdot_at_10cm": [float(v) for v in scan.get("k_xdot_at_10cm", [0.25])],
-        "k_xdot0_ratio_at_10cm": [float(v) for v in scan.get("k_xdot0_ratio_at_10cm", [0.5])],
+        "trunk_measure": list(scan.trunk_measures),
+        "k_vp": [float(v) for v in scan.k_vp],
+        "speed_reference": list(scan.speed_references),
+        "k_xdot_at_10cm": [float(v) for v in scan.k_xdot_at_10cm],
+        "k_xdot0_ratio_at_10cm": [float(v) for v in scan.k_xdot0_ratio_at_10cm],
     }
     return [
         dict(zip(SETTING_KEYS, vals, strict=True))
@@ -84,7 +96,7 @@ def scan_settings(scan: Mapping[str, Any]) -> list[dict[str, Any]]:
     ]
 
 
-def setting_name(s: Mapping[str, Any]) -> str:
+def setting_name(s: Setting) -> str:
     """Label of a setting's gaits, e.g. ``apex_angle_change/k_vp=0.125/fixed/k_xdot=0.25/ratio=0.5``.
 
     Settings that give the same gaits get the same label: with ``k_vp = 0`` the trunk measure
@@ -99,7 +111,7 @@ def setting_name(s: Mapping[str, Any]) -> str:
     )
 
 
-def _effective_key(s: Mapping[str, Any]) -> tuple:
+def _effective_key(s: Setting) -> tuple:
     """Settings that give the same gaits share this key (no speed reference without k_xdot0,
     no trunk measure without k_vp)."""
     ratio = float(s["k_xdot0_ratio_at_10cm"])
@@ -115,30 +127,35 @@ def _effective_key(s: Mapping[str, Any]) -> tuple:
 
 def run_gait(
     base: BaseGait,
-    sim: Mapping[str, Any],
-    setting: Mapping[str, Any],
+    model: ModelSettings,
+    schedule: ControllerScheduleSettings | None,
+    setting: Setting,
     dz: float,
     *,
     n_steps: int,
     n_samples: int = 0,
     **terrain: Any,
 ):
-    """Simulate one gait of a setting over a terrain step ``dz`` (m)."""
-    ctrl = controller_from_config(sim, dz, **dict(setting))
+    """Simulate one gait of a setting over a terrain step ``dz`` (m).
+
+    The controller is ``schedule`` with the setting's values (:func:`controller_schedule`);
+    without a schedule the setting gives every value.
+    """
+    ctrl = drop_controller(controller_schedule(schedule, **dict(setting)), dz)
     return simulate_stepdown(
         base,
         dz=dz,
         n_steps=n_steps,
         controller=ctrl,
-        settings=solver_from_config(sim),
-        limits=limits_from_config(sim),
+        settings=solver_settings(model),
+        limits=fall_limits(model),
         n_samples=n_samples,
         **terrain,
     )
 
 
-def _measure(base, sim, setting, dz, n_steps, tol) -> RecoveryMeasure:
-    run = run_gait(base, sim, setting, dz, n_steps=n_steps)
+def _measure(base, model, setting, dz, n_steps, tol) -> RecoveryMeasure:
+    run = run_gait(base, model, None, setting, dz, n_steps=n_steps)
     return recovery_measure(
         run, base.apex, tol=tol, l0=base.params.leg_length_m, g=base.params.gravity_m_per_s2
     )
@@ -146,26 +163,27 @@ def _measure(base, sim, setting, dz, n_steps, tol) -> RecoveryMeasure:
 
 def largest_recoverable_drop(
     base: BaseGait,
-    sim: Mapping[str, Any],
-    setting: Mapping[str, Any],
+    model: ModelSettings,
+    setting: Setting,
     *,
+    max_drop: MaxDropSettings,
+    recovery_tol: float,
     known: Mapping[float, bool] | None = None,
 ) -> tuple[float, int]:
     """Largest drop depth (m, >= 0) that recovers, by bisection; and the gaits it simulated.
 
-    ``known`` maps drop heights (m, < 0) already simulated over ``simulation.max_drop.n_steps``
-    steps to whether they recovered.
+    The setting gives the whole controller. ``known`` maps drop heights (m, < 0) already
+    simulated over ``max_drop.n_steps`` steps to whether they recovered.
     """
-    md = sim["max_drop"]
-    lowest, res = float(md["lowest_m"]), float(md["resolution_m"])
-    n_steps, tol = int(md["n_steps"]), float(sim["stepdown"]["recovery_tol"])
+    lowest, res = float(max_drop.lowest_m), float(max_drop.resolution_m)
+    n_steps, tol = int(max_drop.n_steps), float(recovery_tol)
     cache = {float(k): bool(v) for k, v in (known or {}).items()}
     n_run = 0
 
     def ok(dz):
         nonlocal n_run
         if dz not in cache:
-            cache[dz] = _measure(base, sim, setting, dz, n_steps, tol).status == "recovered"
+            cache[dz] = _measure(base, model, setting, dz, n_steps, tol).status == "recovered"
             n_run += 1
         return cache[dz]
 
@@ -212,7 +230,7 @@ class SettingResult:
     """One setting evaluated: a recovery measure per drop, the largest recoverable drop, step 1
     at the claim's drop (``PAPER_STEP1`` quantities) and its residual."""
 
-    setting: dict
+    setting: dict[str, float | str]
     measures: tuple[RecoveryMeasure, ...]
     max_drop_m: float
     step1: dict
@@ -221,28 +239,37 @@ class SettingResult:
 
 
 def evaluate_setting(
-    base: BaseGait, sim: Mapping[str, Any], setting: Mapping[str, Any], dzs: Sequence[float]
+    base: BaseGait,
+    model: ModelSettings,
+    setting: Setting,
+    dzs: Sequence[float],
+    *,
+    stepdown: StepdownSettings,
+    max_drop: MaxDropSettings,
+    claims: ClaimsSettings,
 ) -> SettingResult:
-    """Simulate the step-downs ``dzs`` (``simulation.stepdown.n_steps``), find the largest
-    recoverable drop and the step-1 quantities at ``simulation.claims.dz_m``."""
-    n_steps = int(sim["stepdown"]["n_steps"])
-    tol = float(sim["stepdown"]["recovery_tol"])
-    claim_dz = float(sim["claims"]["dz_m"])
+    """Simulate the step-downs ``dzs`` (``stepdown.n_steps`` steps), find the largest
+    recoverable drop and the step-1 quantities at ``claims.dz_m``. The setting gives the
+    whole controller."""
+    n_steps = int(stepdown.n_steps)
+    tol = float(stepdown.recovery_tol)
+    claim_dz = float(claims.dz_m)
     measures, known, step1 = [], {}, {}
     for dz in dzs:
         run = run_gait(
             base,
-            sim,
+            model,
+            None,
             setting,
             dz,
             n_steps=n_steps,
-            n_samples=int(sim["n_normalised"]) if abs(dz - claim_dz) < 1e-9 else 0,
+            n_samples=int(model.n_normalised) if abs(dz - claim_dz) < 1e-9 else 0,
         )
         m = recovery_measure(
             run, base.apex, tol=tol, l0=base.params.leg_length_m, g=base.params.gravity_m_per_s2
         )
         measures.append(m)
-        if n_steps == int(sim["max_drop"]["n_steps"]):
+        if n_steps == int(max_drop.n_steps):
             known[float(dz)] = m.status == "recovered"
         if abs(dz - claim_dz) < 1e-9:
             if len(run.steps) > 2 and run.steps[2].ok:
@@ -250,18 +277,23 @@ def evaluate_setting(
                 step1 = {k: float(q[k]) for k in PAPER_STEP1}
     if not step1:
         step1 = dict.fromkeys(PAPER_STEP1, math.nan)
-    max_drop, n_more = largest_recoverable_drop(base, sim, setting, known=known)
+    max_drop_m, n_more = largest_recoverable_drop(
+        base, model, setting, max_drop=max_drop, recovery_tol=tol, known=known
+    )
     return SettingResult(
-        dict(setting), tuple(measures), max_drop, step1, step1_residual(step1), len(dzs) + n_more
+        dict(setting), tuple(measures), max_drop_m, step1, step1_residual(step1), len(dzs) + n_more
     )
 
 
 def evaluate_settings(
     base: BaseGait,
-    sim: Mapping[str, Any],
-    settings: Sequence[Mapping[str, Any]],
+    model: ModelSettings,
+    settings: Sequence[Setting],
     dzs: Sequence[float],
     *,
+    stepdown: StepdownSettings,
+    max_drop: MaxDropSettings,
+    claims: ClaimsSettings,
     log=None,
 ) -> list[SettingResult]:
     """:func:`evaluate_setting` for many settings; settings with identical gaits are run once."""
@@ -270,7 +302,9 @@ def evaluate_settings(
     for i, s in enumerate(settings):
         key = _effective_key(s)
         if key not in done:
-            done[key] = evaluate_setting(base, sim, s, dzs)
+            done[key] = evaluate_setting(
+                base, model, s, dzs, stepdown=stepdown, max_drop=max_drop, claims=claims
+            )
             if log is not None:
                 log.info(
                     "setting %d/%d %s: max drop %.2f m, step-1 residual %.3f",

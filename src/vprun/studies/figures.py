@@ -7,6 +7,7 @@ import pandas as pd
 import xarray as xr
 
 from vprun.plotting import SERIES, drop_colour, plt
+from vprun.settings import ClaimsSettings, StepdownSettings
 from vprun.studies.claims import claims_verdict, pareto_front
 
 __all__ = ["FIGURES", "make_figure", "STATUS_COLOURS"]
@@ -23,7 +24,7 @@ STATUS_COLOURS = {
 }
 
 
-def _kvp_scan(data, *, sim):
+def _kvp_scan(data, *, stepdown, claims):
     kvp = data["kvp_scan"]
     fixed = {
         k: kvp[k].values[0] for k in ("speed_reference", "k_xdot_at_10cm", "k_xdot0_ratio_at_10cm")
@@ -41,7 +42,7 @@ def _kvp_scan(data, *, sim):
     fig, axes = plt.subplots(
         nrows, ncols, figsize=(5.2 * ncols, 3.6 * nrows), squeeze=False, sharey=True
     )
-    n_steps = int(sim["stepdown"]["n_steps"])
+    n_steps = int(stepdown.n_steps)
     k = sub["k_vp"].values
     for ax, m in zip(axes.flat, measures, strict=False):
         for dz in sub["dz_m"].values:
@@ -82,7 +83,7 @@ def _kvp_scan(data, *, sim):
     return fig
 
 
-def _sweep(data, *, sim):
+def _sweep(data, *, stepdown, claims):
     sweep = data["sweep"]
     rec, status = sweep["recovered_at_step"], sweep["recovery_status"]
     other = [d for d in rec.dims if d not in ("dz_m", "k_vp")]
@@ -119,7 +120,7 @@ def _sweep(data, *, sim):
     return fig
 
 
-def _floquet(data, *, sim):
+def _floquet(data, *, stepdown, claims):
     fl = data["floquet"]
     fig, axes = plt.subplots(1, 2, figsize=(10, 4.6))
     t = np.linspace(0, 2 * np.pi, 400)
@@ -149,7 +150,7 @@ def _floquet(data, *, sim):
     return fig
 
 
-def _stability_map(data, *, sim):
+def _stability_map(data, *, stepdown, claims):
     sm = data["stability_map"]
     names = sm.attrs["maps"].split(",")
     fig, axes = plt.subplots(1, len(names), figsize=(5.2 * len(names), 4.4), squeeze=False)
@@ -181,12 +182,12 @@ def _stability_map(data, *, sim):
     return fig
 
 
-def _claims(data, *, sim):
+def _claims(data, *, stepdown, claims):
     table: pd.DataFrame = data["claims"]
-    fit_max = float(sim["claims"]["max_step1_residual"])
-    within = int(sim["claims"]["within_steps"])
+    fit_max = float(claims.max_step1_residual)
+    within = int(claims.within_steps)
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.6))
-    verdict = claims_verdict(table, sim)
+    verdict = claims_verdict(table, claims)
     fig.suptitle(
         f"{verdict['n_settings']} settings: {verdict['n_fit']} fit the step-1 numbers "
         f"(residual <= {fit_max:g}), {verdict['n_recover_all_four']} recover all four "
@@ -245,10 +246,19 @@ FIGURES = {
 }
 
 
-def make_figure(name: str, *, sim: dict, **data: xr.Dataset | pd.DataFrame):
-    """Figure ``name`` (a key of :data:`FIGURES`) from the files it plots (keyword = input key)."""
+def make_figure(
+    name: str,
+    *,
+    stepdown: StepdownSettings | None = None,
+    claims: ClaimsSettings | None = None,
+    **data: xr.Dataset | pd.DataFrame,
+):
+    """Figure ``name`` (a key of :data:`FIGURES`) from the files it plots (keyword = input key).
+
+    ``sim_kvp_scan`` needs ``stepdown`` (its steps per gait), ``sim_claims`` needs ``claims``.
+    """
     if name not in FIGURES:
         raise ValueError(f"unknown study figure {name!r}; known: {sorted(FIGURES)}")
-    fig = FIGURES[name](data, sim=sim)
+    fig = FIGURES[name](data, stepdown=stepdown, claims=claims)
     fig.tight_layout()
     return fig

@@ -18,14 +18,19 @@ Variables ``<map>_status`` (recovery status), ``<map>_recovery_step`` (-1: never
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
-from typing import Any
+from collections.abc import Sequence
 
 import numpy as np
 import xarray as xr
 
+from vprun.settings import (
+    ControllerScheduleSettings,
+    ModelSettings,
+    StabilityMapSettings,
+    StepdownSettings,
+)
 from vprun.studies.controller import run_gait
-from vprun.tslip.configure import base_gait_from_config
+from vprun.tslip.configure import solve_model_base_gait
 from vprun.tslip.gait import BaseGait
 from vprun.tslip.recovery import recovery_measure
 
@@ -46,48 +51,61 @@ _AXIS_ATTRS = {
 }
 
 
-def map_axes(cfg: Mapping[str, Any], name: str) -> tuple[list[float], list[float]]:
+def map_axes(maps: StabilityMapSettings, name: str) -> tuple[list[float], list[float]]:
     """Sorted values of the two axes of map ``name``."""
     a, b = MAPS[name]
-    return sorted(float(v) for v in cfg[a]), sorted(float(v) for v in cfg[b])
+    return sorted(float(v) for v in getattr(maps, a)), sorted(float(v) for v in getattr(maps, b))
 
 
-def map_part_points(cfg: Mapping[str, Any], name: str, part: int) -> list[tuple[float, float]]:
+def map_part_points(maps: StabilityMapSettings, name: str, part: int) -> list[tuple[float, float]]:
     """Grid points of one part of a map."""
-    first, second = map_axes(cfg, name)
-    n = int(cfg["parts"])
+    first, second = map_axes(maps, name)
+    n = int(maps.parts)
     return [(u, v) for u in first[part::n] for v in second]
 
 
-def _setting(name: str, u: float, v: float, cfg) -> tuple[dict, float, float | None]:
+def _setting(
+    name: str, u: float, v: float, maps: StabilityMapSettings
+) -> tuple[dict, float, float | None]:
     """(controller overrides, drop, VP radius) of a map point."""
     if name == "drop_radius":
         return {}, u, v
     if name == "drop_share":
         return {"k_xdot0_ratio_at_10cm": v, "k_xdot0_ratio_at_40cm": v}, u, None
-    return {"k_vp": u, "k_xdot_at_10cm": v, "k_xdot_at_40cm": v}, float(cfg["kvp_kxdot_dz_m"]), None
+    return {"k_vp": u, "k_xdot_at_10cm": v, "k_xdot_at_40cm": v}, float(maps.kvp_kxdot_dz_m), None
 
 
 def map_part_dataset(
-    sim: Mapping[str, Any], name: str, part: int, *, base: BaseGait | None = None, log=None
+    model: ModelSettings,
+    schedule: ControllerScheduleSettings,
+    stepdown: StepdownSettings,
+    maps: StabilityMapSettings,
+    name: str,
+    part: int,
+    *,
+    base: BaseGait | None = None,
+    log=None,
 ) -> xr.Dataset:
-    """Simulate one part of map ``name`` (dimension ``point``)."""
-    cfg = sim["stability_map"]
-    n_steps = int(cfg["n_steps"])
-    tol = float(sim["stepdown"]["recovery_tol"])
-    pts = map_part_points(cfg, name, part)
+    """Simulate one part of map ``name`` (dimension ``point``).
+
+    The controller is ``schedule`` except for the mapped values; ``stepdown`` gives the
+    recovery tolerance.
+    """
+    n_steps = int(maps.n_steps)
+    tol = float(stepdown.recovery_tol)
+    pts = map_part_points(maps, name, part)
     bases: dict[float | None, BaseGait] = {}
     out = {k: [] for k in ("status", "recovery_step", "fall_step", "convergence_rate")}
     for i, (u, v) in enumerate(pts):
-        over, dz, r_vp = _setting(name, u, v, cfg)
+        over, dz, r_vp = _setting(name, u, v, maps)
         if r_vp not in bases:
             bases[r_vp] = (
                 base
                 if (r_vp is None and base is not None)
-                else base_gait_from_config(sim, r_vp=r_vp)
+                else solve_model_base_gait(model, r_vp=r_vp)
             )
         bg = bases[r_vp]
-        run = run_gait(bg, sim, over, dz, n_steps=n_steps)
+        run = run_gait(bg, model, schedule, over, dz, n_steps=n_steps)
         m = recovery_measure(
             run, bg.apex, tol=tol, l0=bg.params.leg_length_m, g=bg.params.gravity_m_per_s2
         )
@@ -119,9 +137,10 @@ def map_part_dataset(
     return ds
 
 
-def combine_maps(parts: Sequence[xr.Dataset], sim: Mapping[str, Any]) -> xr.Dataset:
+def combine_maps(
+    parts: Sequence[xr.Dataset], maps: StabilityMapSettings, *, recovery_tol: float
+) -> xr.Dataset:
     """``results/sim/stability_map.nc``: every map on its own pair of axes."""
-    cfg = sim["stability_map"]
     out = xr.Dataset()
     n_gaits = 0
     for name, (a, b) in MAPS.items():
@@ -133,7 +152,7 @@ def combine_maps(parts: Sequence[xr.Dataset], sim: Mapping[str, Any]) -> xr.Data
         # the two maps over dz_m share that axis; the k_vp axis of a map is its own
         da, db = (a if a == "dz_m" else f"{name}_{a}"), f"{name}_{b}" if b != "r_vp_m" else b
         grid = grid.rename({a: da, b: db})
-        first, second = map_axes(cfg, name)
+        first, second = map_axes(maps, name)
         grid = grid.reindex({da: first, db: second})
         for d, key in ((da, a), (db, b)):
             out.coords[d] = (d, grid[d].values.astype(float), _AXIS_ATTRS[key])
@@ -147,9 +166,9 @@ def combine_maps(parts: Sequence[xr.Dataset], sim: Mapping[str, Any]) -> xr.Data
     out.attrs.update(
         title="Stability maps of the step-down recovery",
         maps=",".join(MAPS),
-        kvp_kxdot_dz_m=float(cfg["kvp_kxdot_dz_m"]),
-        n_steps=int(cfg["n_steps"]),
+        kvp_kxdot_dz_m=float(maps.kvp_kxdot_dz_m),
+        n_steps=int(maps.n_steps),
         n_gaits=int(n_gaits),
-        recovery_tol=float(sim["stepdown"]["recovery_tol"]),
+        recovery_tol=float(recovery_tol),
     )
     return out

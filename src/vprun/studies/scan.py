@@ -21,6 +21,7 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
+from vprun.settings import MaxDropSettings
 from vprun.studies.controller import (
     PAPER_STEP1,
     REPRESENTATIVE_MEASURES,
@@ -193,8 +194,14 @@ def _runners_up(order, public):
     return out
 
 
-def combine_scan(parts: Sequence[xr.Dataset], sim: Mapping[str, Any]) -> xr.Dataset:
-    """``results/sim/kvp_scan.nc``: the parts gridded over the setting keys, with the choice."""
+def combine_scan(
+    parts: Sequence[xr.Dataset], *, within_steps: int, recovery_tol: float
+) -> xr.Dataset:
+    """``results/sim/kvp_scan.nc``: the parts gridded over the setting keys, with the choice.
+
+    ``within_steps`` (config ``simulation.k_vp_scan.within_steps``) counts the drops recovered
+    in time; ``recovery_tol`` (``simulation.stepdown.recovery_tol``) is recorded.
+    """
     flat = xr.concat(list(parts), dim="setting", combine_attrs="drop_conflicts")
     flat = flat.assign_coords(setting=np.arange(flat.sizes["setting"]))
     order = choose_default(flat)
@@ -210,7 +217,7 @@ def combine_scan(parts: Sequence[xr.Dataset], sim: Mapping[str, Any]) -> xr.Data
         grid[v].attrs = dict(flat[v].attrs)
         if grid[v].dtype == object:
             grid[v] = grid[v].fillna("not_simulated").astype(str)
-    within = int(sim["k_vp_scan"]["within_steps"])
+    within = int(within_steps)
     rec = grid["recovered_at_step"]
     grid["n_recovered"] = (rec >= 0).sum("dz_m").astype(np.int64)
     grid["n_recovered"].attrs = {"units": "1", "long_name": "drops recovered"}
@@ -234,28 +241,30 @@ def combine_scan(parts: Sequence[xr.Dataset], sim: Mapping[str, Any]) -> xr.Data
         "runner_up_settings": json.dumps(_runners_up(order, public)),
         "within_steps": within,
         "n_drops": int(grid.sizes["dz_m"]),
-        "recovery_tol": float(sim["stepdown"]["recovery_tol"]),
+        "recovery_tol": float(recovery_tol),
         "n_settings": int(flat.sizes["setting"]),
         "n_gaits": int(flat["n_gaits"].sum()),
     }
     return grid
 
 
-def max_drop_dataset(scan: xr.Dataset, sim: Mapping[str, Any]) -> xr.Dataset:
+def max_drop_dataset(
+    scan: xr.Dataset, max_drop: MaxDropSettings, *, recovery_tol: float
+) -> xr.Dataset:
     """``results/sim/max_drop.nc``: the largest recoverable drop of every scanned setting."""
-    md = sim["max_drop"]
+    md = max_drop
     ds = scan[["max_drop_m", "n_gaits"]].copy()
     ds = ds.drop_vars([v for v in ("dz_m",) if v in ds.variables])
     ds.attrs = {
         "title": "Largest recoverable drop per controller setting",
         "method": (
-            f"bisection on [{md['lowest_m']}, 0] m to {md['resolution_m']} m; "
-            f"recovered = recovery status 'recovered' within {md['n_steps']} steps"
+            f"bisection on [{md.lowest_m}, 0] m to {md.resolution_m} m; "
+            f"recovered = recovery status 'recovered' within {md.n_steps} steps"
         ),
-        "lowest_m": float(md["lowest_m"]),
-        "resolution_m": float(md["resolution_m"]),
-        "n_steps": int(md["n_steps"]),
-        "recovery_tol": float(sim["stepdown"]["recovery_tol"]),
+        "lowest_m": float(md.lowest_m),
+        "resolution_m": float(md.resolution_m),
+        "n_steps": int(md.n_steps),
+        "recovery_tol": float(recovery_tol),
         "chosen_name": scan.attrs["chosen_name"],
     }
     return ds

@@ -24,12 +24,14 @@ import hashlib
 import itertools
 import json
 from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, fields
 from typing import Any
 
 __all__ = [
     "SWEEP_KEYS",
     "STRING_KEYS",
     "CONTROLLER_AXIS_DEFAULTS",
+    "SweepSettings",
     "sweep_points",
     "chunk_id",
     "chunk_points",
@@ -56,14 +58,80 @@ CONTROLLER_AXIS_DEFAULTS = {
 }
 
 
-def _axis(sweep: Mapping[str, Any], key: str) -> list:
-    values = sweep[key] if key in sweep else CONTROLLER_AXIS_DEFAULTS[key]
+@dataclass(frozen=True)
+class SweepSettings:
+    """The general sweep (config ``simulation.sweep``): one value list per axis.
+
+    Attributes
+    ----------
+    dz_m, r_vp_m : tuple of float
+        Drop heights and VP radii (m).
+    speed_m_per_s : tuple of float
+        Base-gait speeds (m s-1).
+    k_vp : tuple of float
+        VP gains (1).
+    theta_vp_offset_deg, trunk_measure, speed_reference, k_xdot_at_10cm, k_xdot0_ratio_at_10cm
+        The other axes; absent from the config they take :data:`CONTROLLER_AXIS_DEFAULTS`.
+    chunk_size : int
+        Grid points per job.
+    chunk_axes : tuple of str
+        Axes a chunk may span (its points share every other axis).
+
+    Defined here rather than in :mod:`vprun.settings` (which re-exports it) so that the
+    Snakefile can cut the grid into chunks at parse time without importing the model.
+    """
+
+    dz_m: tuple[float, ...]
+    r_vp_m: tuple[float, ...]
+    speed_m_per_s: tuple[float, ...]
+    k_vp: tuple[float, ...]
+    chunk_size: int
+    theta_vp_offset_deg: tuple[float, ...] = tuple(CONTROLLER_AXIS_DEFAULTS["theta_vp_offset_deg"])
+    trunk_measure: tuple[str, ...] = tuple(CONTROLLER_AXIS_DEFAULTS["trunk_measure"])
+    speed_reference: tuple[str, ...] = tuple(CONTROLLER_AXIS_DEFAULTS["speed_reference"])
+    k_xdot_at_10cm: tuple[float, ...] = tuple(CONTROLLER_AXIS_DEFAULTS["k_xdot_at_10cm"])
+    k_xdot0_ratio_at_10cm: tuple[float, ...] = tuple(
+        CONTROLLER_AXIS_DEFAULTS["k_xdot0_ratio_at_10cm"]
+    )
+    chunk_axes: tuple[str, ...] = ("dz_m",)
+
+    def __post_init__(self) -> None:
+        unknown = sorted(set(self.chunk_axes) - set(SWEEP_KEYS))
+        if unknown or not self.chunk_axes:
+            raise ValueError(
+                f"chunk_axes must be a non-empty subset of {SWEEP_KEYS}, got {list(self.chunk_axes)}"
+            )
+        if int(self.chunk_size) < 1:
+            raise ValueError(f"simulation.sweep.chunk_size must be >= 1, got {self.chunk_size}")
+
+    @classmethod
+    def from_config(cls, sweep: Mapping[str, Any]) -> SweepSettings:
+        """From ``simulation.sweep``; lists become tuples, absent axes take their defaults."""
+        names = [f.name for f in fields(cls)]
+        missing = [
+            n for n in ("dz_m", "r_vp_m", "speed_m_per_s", "k_vp", "chunk_size") if n not in sweep
+        ]
+        if missing:
+            raise KeyError(
+                f"config simulation.sweep lacks {', '.join(f'simulation.sweep.{n}' for n in missing)}"
+            )
+        return cls(
+            **{
+                n: tuple(sweep[n]) if isinstance(sweep[n], list | tuple) else sweep[n]
+                for n in names
+                if n in sweep
+            }
+        )
+
+
+def _axis(sweep: SweepSettings, key: str) -> list:
+    values = getattr(sweep, key)
     return (
         sorted(str(v) for v in values) if key in STRING_KEYS else sorted(float(v) for v in values)
     )
 
 
-def sweep_points(sweep: Mapping[str, Any]) -> list[tuple]:
+def sweep_points(sweep: SweepSettings) -> list[tuple]:
     """All grid points (values in the order of :data:`SWEEP_KEYS`), sorted."""
     return sorted(itertools.product(*(_axis(sweep, k) for k in SWEEP_KEYS)))
 
@@ -78,18 +146,15 @@ def chunk_id(points: Sequence[Sequence]) -> str:
     return hashlib.sha256(blob.encode()).hexdigest()[:16]
 
 
-def chunk_points(sweep: Mapping[str, Any]) -> dict[str, list[tuple]]:
+def chunk_points(sweep: SweepSettings) -> dict[str, list[tuple]]:
     """Split the grid into chunks of at most ``chunk_size`` points keyed by :func:`chunk_id`.
 
-    Points are grouped by their values on the axes that are not in ``sweep["chunk_axes"]``
-    (default ``["dz_m"]``); each group, sorted, is cut into pieces of ``chunk_size``. Adding a
+    Points are grouped by their values on the axes that are not in ``sweep.chunk_axes``
+    (default ``dz_m``); each group, sorted, is cut into pieces of ``chunk_size``. Adding a
     value to a list that is not a chunk axis only creates new chunks: existing chunk ids stay.
     """
-    size = int(sweep["chunk_size"])
-    axes = list(sweep.get("chunk_axes", ["dz_m"]))
-    unknown = sorted(set(axes) - set(SWEEP_KEYS))
-    if unknown or not axes:
-        raise ValueError(f"chunk_axes must be a non-empty subset of {SWEEP_KEYS}, got {axes}")
+    size = int(sweep.chunk_size)
+    axes = list(sweep.chunk_axes)
     fixed = [i for i, key in enumerate(SWEEP_KEYS) if key not in axes]
     groups: dict[tuple, list[tuple]] = {}
     for p in sweep_points(sweep):

@@ -3,16 +3,16 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
-from typing import Any
+from collections.abc import Sequence
 
 import numpy as np
 import pandas as pd
 import xarray as xr
 
+from vprun.settings import ModelSettings, StepdownSettings
 from vprun.studies.controller import run_gait
-from vprun.studies.sweep import STRING_KEYS, SWEEP_KEYS, sweep_points
-from vprun.tslip.configure import base_gait_from_config
+from vprun.studies.sweep import STRING_KEYS, SWEEP_KEYS, SweepSettings, sweep_points
+from vprun.tslip.configure import solve_model_base_gait
 from vprun.tslip.datasets import STATUS_LONG_NAME
 from vprun.tslip.gait import BaseGait
 from vprun.tslip.quantities import step_quantities
@@ -36,10 +36,16 @@ _AXIS_META = {
 }
 
 
-def sweep_chunk_dataset(points: Sequence[Sequence], sim: Mapping[str, Any]) -> xr.Dataset:
-    """Simulate the grid points of one chunk (``point`` dimension)."""
-    n_steps = int(sim["stepdown"]["n_steps"])
-    tol = float(sim["stepdown"]["recovery_tol"])
+def sweep_chunk_dataset(
+    points: Sequence[Sequence], model: ModelSettings, stepdown: StepdownSettings
+) -> xr.Dataset:
+    """Simulate the grid points of one chunk (``point`` dimension).
+
+    Each point (values in the order of :data:`~vprun.studies.sweep.SWEEP_KEYS`) gives the
+    whole controller; ``stepdown`` the steps per gait and the recovery tolerance.
+    """
+    n_steps = int(stepdown.n_steps)
+    tol = float(stepdown.recovery_tol)
     keys = (
         "status",
         "reason",
@@ -60,7 +66,9 @@ def sweep_chunk_dataset(points: Sequence[Sequence], sim: Mapping[str, Any]) -> x
         pt = dict(zip(SWEEP_KEYS, p, strict=True))
         key = (float(pt["r_vp_m"]), float(pt["speed_m_per_s"]))
         if key not in cache:
-            cache[key] = base_gait_from_config(sim, speed=key[1], r_vp=key[0], theta_vp_deg=-180.0)
+            cache[key] = solve_model_base_gait(
+                model, speed=key[1], r_vp=key[0], theta_vp_deg=-180.0
+            )
         base = cache[key]
         if base.status != "ok":
             vals = (
@@ -83,7 +91,8 @@ def sweep_chunk_dataset(points: Sequence[Sequence], sim: Mapping[str, Any]) -> x
             }
             run = run_gait(
                 base,
-                sim,
+                model,
+                None,
                 setting,
                 float(pt["dz_m"]),
                 n_steps=n_steps,
@@ -156,7 +165,7 @@ def sweep_chunk_dataset(points: Sequence[Sequence], sim: Mapping[str, Any]) -> x
     return ds
 
 
-def combine_sweep(chunks: Sequence[xr.Dataset], sweep: Mapping[str, Any]) -> xr.Dataset:
+def combine_sweep(chunks: Sequence[xr.Dataset], sweep: SweepSettings) -> xr.Dataset:
     """Grid the chunk results: one dimension per swept parameter."""
     df = pd.concat([c.to_dataframe().reset_index(drop=True) for c in chunks], ignore_index=True)
     want = set(sweep_points(sweep))

@@ -1,11 +1,16 @@
-"""From the ``simulation`` config section to model, solver, fall-limit and controller objects."""
+"""From the model's settings objects to the model, solver, fall-limit and controller objects.
+
+The settings come from :mod:`vprun.settings` (built once from the validated config by
+``ModelSettings.from_config`` and neighbours); nothing here reads a config dict.
+"""
 
 from __future__ import annotations
 
+import dataclasses
 import math
-from collections.abc import Mapping
 from typing import Any
 
+from vprun.settings import ControllerScheduleSettings, ModelSettings
 from vprun.tslip.control import ControllerSettings, leg_angle_gains
 from vprun.tslip.engine import SolverSettings
 from vprun.tslip.gait import BaseGait, solve_base_gait
@@ -14,25 +19,16 @@ from vprun.tslip.model import FallLimits, TSLIPParams
 __all__ = [
     "CONTROLLER_KEYS",
     "LEG_GAIN_SCHEDULE",
-    "model_from_config",
-    "solver_from_config",
-    "limits_from_config",
-    "controller_from_config",
-    "controller_config",
-    "base_gait_from_config",
-    "terrain_from_config",
+    "tslip_params",
+    "solver_settings",
+    "fall_limits",
+    "controller_schedule",
+    "drop_controller",
+    "solve_model_base_gait",
 ]
 
-#: keys of ``simulation.controller``
-CONTROLLER_KEYS = (
-    "k_vp",
-    "trunk_measure",
-    "speed_reference",
-    "k_xdot_at_10cm",
-    "k_xdot0_ratio_at_10cm",
-    "k_xdot_at_40cm",
-    "k_xdot0_ratio_at_40cm",
-)
+#: fields of :class:`vprun.settings.ControllerScheduleSettings` (config ``simulation.controller``)
+CONTROLLER_KEYS = tuple(f.name for f in dataclasses.fields(ControllerScheduleSettings))
 
 #: The studies set a leg-gain setting by its -10 cm values; the -40 cm values keep the
 #: appendix's schedule: k_xdot(-40 cm) = 0.8 k_xdot(-10 cm), ratio(-40 cm) = 0.6 ratio(-10 cm)
@@ -40,34 +36,42 @@ CONTROLLER_KEYS = (
 LEG_GAIN_SCHEDULE = {"k_xdot": 0.2 / 0.25, "k_xdot0_ratio": 0.3 / 0.5}
 
 
-def model_from_config(sim: Mapping[str, Any]) -> TSLIPParams:
-    """Model parameters from ``simulation.model``."""
-    return TSLIPParams.from_config(dict(sim["model"]))
-
-
-def solver_from_config(sim: Mapping[str, Any], *, engine: str | None = None) -> SolverSettings:
-    s = sim["solver"]
-    return SolverSettings(
-        rtol=float(s["rtol"]), atol=float(s["atol"]), engine=engine or s.get("engine", "fast")
+def tslip_params(model: ModelSettings) -> TSLIPParams:
+    """The model parameters (SI units) of ``model``."""
+    return TSLIPParams(
+        **{f.name: float(getattr(model, f.name)) for f in dataclasses.fields(TSLIPParams)}
     )
 
 
-def limits_from_config(sim: Mapping[str, Any]) -> FallLimits:
-    f = sim["falls"]
+def solver_settings(model: ModelSettings, *, engine: str | None = None) -> SolverSettings:
+    """The integrator settings of ``model``, with another ``engine`` if given."""
+    s = model.solver
+    return SolverSettings(rtol=float(s.rtol), atol=float(s.atol), engine=engine or s.engine)
+
+
+def fall_limits(model: ModelSettings) -> FallLimits:
+    """When a gait of ``model`` counts as a fall (angles converted to rad)."""
+    f = model.falls
     return FallLimits(
-        min_com_height_m=float(f["min_com_height_m"]),
-        max_trunk_angle_rad=math.radians(float(f["max_trunk_angle_deg"])),
-        max_stance_time_s=float(f["max_stance_time_s"]),
+        min_com_height_m=float(f.min_com_height_m),
+        max_trunk_angle_rad=math.radians(float(f.max_trunk_angle_deg)),
+        max_stance_time_s=float(f.max_stance_time_s),
     )
 
 
-def controller_config(sim: Mapping[str, Any], **overrides: Any) -> dict[str, Any]:
-    """``simulation.controller`` with overrides.
+def controller_schedule(
+    schedule: ControllerScheduleSettings | None = None, **overrides: Any
+) -> ControllerScheduleSettings:
+    """``schedule`` with ``overrides`` (a study's setting); ``None`` values are ignored.
 
     Overriding ``k_xdot_at_10cm`` or ``k_xdot0_ratio_at_10cm`` alone also sets the -40 cm value
-    by :data:`LEG_GAIN_SCHEDULE` (unless that is overridden too).
+    by :data:`LEG_GAIN_SCHEDULE` (unless that is overridden too). Without ``schedule`` the
+    overrides give every value (``speed_reference`` defaults to ``fixed``, the -40 cm gains
+    follow the schedule).
     """
-    c = {"speed_reference": "fixed", **dict(sim["controller"])}
+    c: dict[str, Any] = {"speed_reference": "fixed"}
+    if schedule is not None:
+        c.update(dataclasses.asdict(schedule))
     over = {k: v for k, v in overrides.items() if v is not None}
     unknown = sorted(set(over) - set(CONTROLLER_KEYS))
     if unknown:
@@ -79,66 +83,55 @@ def controller_config(sim: Mapping[str, Any], **overrides: Any) -> dict[str, Any
             float(over["k_xdot0_ratio_at_10cm"]) * LEG_GAIN_SCHEDULE["k_xdot0_ratio"]
         )
     c.update(over)
-    return c
+    missing = [k for k in CONTROLLER_KEYS if k not in c]
+    if missing:
+        raise ValueError(f"controller lacks {missing} (no schedule and no override)")
+    return ControllerScheduleSettings(**{k: c[k] for k in CONTROLLER_KEYS})
 
 
-def controller_from_config(
-    sim: Mapping[str, Any],
-    dz: float,
-    *,
-    k_vp: float | None = None,
-    trunk_measure: str | None = None,
-    **overrides: Any,
+def drop_controller(
+    schedule: ControllerScheduleSettings, dz: float, **overrides: Any
 ) -> ControllerSettings:
-    """Controller for a terrain step ``dz`` (m) from ``simulation.controller`` (with overrides)."""
-    c = controller_config(sim, k_vp=k_vp, trunk_measure=trunk_measure, **overrides)
+    """The controller for a terrain step ``dz`` (m): leg gains interpolated from ``schedule``.
+
+    ``overrides`` as in :func:`controller_schedule`.
+    """
+    c = controller_schedule(schedule, **overrides) if overrides else schedule
     kx, kx0 = leg_angle_gains(
         dz,
-        k_xdot_at_10cm=float(c["k_xdot_at_10cm"]),
-        k_xdot0_ratio_at_10cm=float(c["k_xdot0_ratio_at_10cm"]),
-        k_xdot_at_40cm=float(c["k_xdot_at_40cm"]),
-        k_xdot0_ratio_at_40cm=float(c["k_xdot0_ratio_at_40cm"]),
+        k_xdot_at_10cm=float(c.k_xdot_at_10cm),
+        k_xdot0_ratio_at_10cm=float(c.k_xdot0_ratio_at_10cm),
+        k_xdot_at_40cm=float(c.k_xdot_at_40cm),
+        k_xdot0_ratio_at_40cm=float(c.k_xdot0_ratio_at_40cm),
     )
     return ControllerSettings(
-        k_vp=float(c["k_vp"]),
-        trunk_measure=str(c["trunk_measure"]),
+        k_vp=float(c.k_vp),
+        trunk_measure=str(c.trunk_measure),
         k_xdot=kx,
         k_xdot0=kx0,
-        speed_reference=str(c["speed_reference"]),
+        speed_reference=str(c.speed_reference),
     )
 
 
-def terrain_from_config(sim: Mapping[str, Any]) -> dict[str, Any]:
-    """``simulation.terrain`` with defaults: step-up clearance (m), pothole length and depth."""
-    t = {
-        "step_up_clearance_m": 0.001,
-        "pothole_steps": 1,
-        "pothole_dz_m": -0.10,
-        **dict(sim.get("terrain", {})),
-    }
-    return t
-
-
-def base_gait_from_config(
-    sim: Mapping[str, Any],
+def solve_model_base_gait(
+    model: ModelSettings,
     *,
     speed: float | None = None,
     r_vp: float | None = None,
     theta_vp_deg: float | None = None,
     engine: str | None = None,
 ) -> BaseGait:
-    """Solve the base gait of ``simulation.base_gait`` (optionally overriding speed and VP)."""
-    b = sim["base_gait"]
-    prm = model_from_config(sim)
-    theta_l = math.radians(b["leg_angle_deg"]) if b["tune"] == "damping" else None
+    """Solve the base gait of ``model.base_gait`` (optionally at another speed and VP)."""
+    b = model.base_gait
+    theta_l = math.radians(b.leg_angle_deg) if b.tune == "damping" else None
     return solve_base_gait(
-        params=prm,
-        speed=float(b["speed_m_per_s"] if speed is None else speed),
-        r_vp=float(b["r_vp_m"] if r_vp is None else r_vp),
-        theta_vp=math.radians(float(b["theta_vp_deg"] if theta_vp_deg is None else theta_vp_deg)),
-        trunk_excursion_target=math.radians(float(b["trunk_excursion_deg"])),
+        params=tslip_params(model),
+        speed=float(b.speed_m_per_s if speed is None else speed),
+        r_vp=float(b.r_vp_m if r_vp is None else r_vp),
+        theta_vp=math.radians(float(b.theta_vp_deg if theta_vp_deg is None else theta_vp_deg)),
+        trunk_excursion_target=math.radians(float(b.trunk_excursion_deg)),
         theta_l=theta_l,
-        settings=solver_from_config(sim, engine=engine),
-        limits=limits_from_config(sim),
-        n_samples=int(sim["n_normalised"]),
+        settings=solver_settings(model, engine=engine),
+        limits=fall_limits(model),
+        n_samples=int(model.n_normalised),
     )

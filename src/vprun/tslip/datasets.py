@@ -2,7 +2,7 @@
 
 The base gait (``results/sim/base_gait.nc``) and the perturbed gaits (one per terrain step,
 combined along ``dz_m`` into ``results/sim/stepdown.nc``). Every variable has ``units`` and
-``long_name``; parameters are in ``attrs``. The config helpers live in
+``long_name``; parameters are in ``attrs``. The settings helpers live in
 :mod:`vprun.tslip.configure`, the tables in :mod:`vprun.tslip.tables` (both re-exported here);
 the studies over the controller (k_vp scan, sweep, maps) in :mod:`vprun.studies`.
 """
@@ -11,19 +11,20 @@ from __future__ import annotations
 
 import json
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
 import xarray as xr
 
 from vprun.outputs import join_components, split_components
+from vprun.settings import ModelSettings, StepdownSettings
 from vprun.tslip.configure import (
-    base_gait_from_config,
-    controller_from_config,
-    limits_from_config,
-    model_from_config,
-    solver_from_config,
+    drop_controller,
+    fall_limits,
+    solve_model_base_gait,
+    solver_settings,
+    tslip_params,
 )
 from vprun.tslip.control import TRUNK_MEASURES
 from vprun.tslip.gait import APEX_STATE, BaseGait, step, trunk_excursion
@@ -47,11 +48,11 @@ from vprun.tslip.tables import (
 )
 
 __all__ = [
-    "model_from_config",
-    "solver_from_config",
-    "limits_from_config",
-    "controller_from_config",
-    "base_gait_from_config",
+    "tslip_params",
+    "solver_settings",
+    "fall_limits",
+    "drop_controller",
+    "solve_model_base_gait",
     "base_gait_dataset",
     "base_gait_from_dataset",
     "stepdown_dataset",
@@ -86,9 +87,9 @@ def _attrs_json(obj) -> str:
     return json.dumps(obj, sort_keys=True, default=str)
 
 
-def base_gait_dataset(bg: BaseGait, sim: Mapping[str, Any]) -> xr.Dataset:
+def base_gait_dataset(bg: BaseGait, model: ModelSettings) -> xr.Dataset:
     """Base gait: fixed point, controls, residual, Table 2 quantities, stance series."""
-    n = int(sim["n_normalised"])
+    n = int(model.n_normalised)
     prm = bg.params
     ds = xr.Dataset(
         coords={
@@ -152,12 +153,11 @@ def base_gait_dataset(bg: BaseGait, sim: Mapping[str, Any]) -> xr.Dataset:
         title="TSLIP base gait (periodic apex-to-apex solution)",
         model_parameters=_attrs_json(prm.as_dict()),
         tuned=",".join(bg.tuned),
-        simulation_config=_attrs_json(dict(sim)),
     )
     return ds
 
 
-def base_gait_from_dataset(ds: xr.Dataset, sim: Mapping[str, Any]) -> BaseGait:
+def base_gait_from_dataset(ds: xr.Dataset, model: ModelSettings) -> BaseGait:
     """Rebuild the :class:`BaseGait` from ``base_gait.nc`` (the step is re-simulated).
 
     A base gait stored as not converged keeps its status (the step-down runs then record
@@ -175,9 +175,9 @@ def base_gait_from_dataset(ds: xr.Dataset, sim: Mapping[str, Any]) -> BaseGait:
         theta_l=theta_l,
         r_vp=r_vp,
         theta_vp=theta_vp,
-        settings=solver_from_config(sim),
-        limits=limits_from_config(sim),
-        n_samples=int(sim["n_normalised"]),
+        settings=solver_settings(model),
+        limits=fall_limits(model),
+        n_samples=int(model.n_normalised),
     )
     resid = float(np.max(np.abs((res.next_apex - apex)[[1, 2, 3, 5]])))
     if status == "ok" and not resid < 1e-9:
@@ -239,15 +239,17 @@ def _run_arrays(run: GaitRun, base: BaseGait, *, n_steps: int, n_samples: int):
     return q, states, step_status, step_reason, deviation, series
 
 
-def stepdown_dataset(run: GaitRun, base: BaseGait, sim: Mapping[str, Any]) -> xr.Dataset:
+def stepdown_dataset(
+    run: GaitRun, base: BaseGait, model: ModelSettings, stepdown: StepdownSettings
+) -> xr.Dataset:
     """One step-down gait: per-step quantities, states, stance series, status and recovery."""
-    n_steps = int(sim["stepdown"]["n_steps"])
-    n = int(sim["n_normalised"])
+    n_steps = int(stepdown.n_steps)
+    n = int(model.n_normalised)
     q, states, st, reason, dev, series_rows = _run_arrays(run, base, n_steps=n_steps, n_samples=n)
     measure = recovery_measure(
         run,
         base.apex,
-        tol=float(sim["stepdown"]["recovery_tol"]),
+        tol=float(stepdown.recovery_tol),
         l0=base.params.leg_length_m,
         g=base.params.gravity_m_per_s2,
     )
@@ -330,7 +332,6 @@ def stepdown_dataset(run: GaitRun, base: BaseGait, sim: Mapping[str, Any]) -> xr
         pothole_steps=int(run.pothole_steps),
         model_parameters=_attrs_json(base.params.as_dict()),
         controller=_attrs_json(run.controller.as_dict()),
-        simulation_config=_attrs_json(dict(sim)),
     )
     return ds
 

@@ -16,6 +16,7 @@ from matplotlib.lines import Line2D
 from vprun.constants import GRAVITY_M_PER_S2
 from vprun.outputs import join_components
 from vprun.plotting import GREY, PALETTE, STEP_COLOURS, plt, step_style
+from vprun.settings import ModelSettings
 from vprun.tslip.gait import APEX_STATE
 
 __all__ = ["FIGURES", "make_figure"]
@@ -62,7 +63,7 @@ def _draw_body(ax, x, z, th, foot, r_hc, color):
     ax.plot([x], [z], "o", color=color, ms=3)
 
 
-def _trajectories(base, sd, kvp, sweep, *, sim):
+def _trajectories(base, sd, kvp, sweep, *, model):
     dzs = list(sd["dz_m"].values)
     fig, axes = plt.subplots(
         len(dzs),
@@ -71,7 +72,7 @@ def _trajectories(base, sd, kvp, sweep, *, sim):
         gridspec_kw={"width_ratios": [3, 1.2, 1.2]},
         squeeze=False,
     )
-    r_hc = float(sim["model"]["hip_to_com_m"])
+    r_hc = float(model.hip_to_com_m)
     for row, dz in enumerate(dzs):
         d = sd.sel(dz_m=dz)
         ax, axg, axv = axes[row]
@@ -220,7 +221,7 @@ def _per_step_panels(sd, names, ylabels, title_steps=range(-1, 16), titles=None)
     return fig, axes
 
 
-def _energy(base, sd, kvp, sweep, *, sim):
+def _energy(base, sd, kvp, sweep, *, model):
     fig, _ = _per_step_panels(
         sd,
         ["spring_energy_j", "damper_work_cum_j", "hip_work_cum_j"],
@@ -235,7 +236,7 @@ def _energy(base, sd, kvp, sweep, *, sim):
     return fig
 
 
-def _grf_impulses(base, sd, kvp, sweep, *, sim):
+def _grf_impulses(base, sd, kvp, sweep, *, model):
     dzs = list(sd["dz_m"].values)
     fig, axes = plt.subplots(len(dzs), 4, figsize=(14, 2.4 * len(dzs)), squeeze=False)
     titles = ("horizontal GRF", "vertical GRF", "net horizontal impulse", "net vertical impulse")
@@ -312,7 +313,7 @@ FIGURES = {
 def make_figure(
     name: str,
     *,
-    sim: dict,
+    model: ModelSettings,
     base: xr.Dataset | None = None,
     stepdown: xr.Dataset | None = None,
     kvp_scan: xr.Dataset | None = None,
@@ -320,10 +321,11 @@ def make_figure(
 ):
     """Figure ``name`` (a key of :data:`FIGURES`) as a matplotlib figure.
 
-    Only the datasets the figure plots need to be given (the workflow passes exactly those).
+    ``model`` gives the body's proportions; only the datasets the figure plots need to be
+    given (the workflow passes exactly those).
     """
     if name not in FIGURES:
         raise ValueError(f"unknown simulation figure {name!r}; known: {sorted(FIGURES)}")
-    fig = FIGURES[name](base, stepdown, kvp_scan, sweep, sim=sim)
+    fig = FIGURES[name](base, stepdown, kvp_scan, sweep, model=model)
     fig.tight_layout(rect=getattr(fig, "_vprun_layout_rect", (0.0, 0.0, 1.0, 1.0)))
     return fig
