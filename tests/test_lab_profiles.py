@@ -18,10 +18,11 @@ from vprun.io.lab import (
     LabProfile,
     LabProfileError,
     available_profiles,
-    lab_profile_from_config,
+    lab_profile_for,
     lab_profiles_dir,
     load_lab_profile,
 )
+from vprun.settings import LabSettings
 from vprun.synthetic import SyntheticSettings, draw_subjects, generate_trial
 
 REAL = Path(__file__).parent / "data" / "real"
@@ -98,13 +99,15 @@ def test_unknown_and_malformed_profiles_are_clear_errors(tmp_path):
 
 
 def test_profile_from_config_takes_plates_and_tolerance():
-    lab = lab_profile_from_config(
-        {"profile": "plug-in-gait", "plates": [2, 1], "plate_level_tolerance_m": 0.002}
+    lab = lab_profile_for(
+        LabSettings.from_config(
+            {"profile": "plug-in-gait", "plates": [2, 1], "plate_level_tolerance_m": 0.002}
+        )
     )
     assert (
         lab.name == "plug-in-gait" and lab.plates == (2, 1) and lab.plate_level_tolerance_m == 0.002
     )
-    default = lab_profile_from_config(None)
+    default = lab_profile_for(LabSettings.from_config(None))
     assert (
         default.name == "contract"
         and default.plates == "auto"

@@ -7,6 +7,7 @@
 attribute          class                                config
 =================  ===================================  ===================================
 ``data``           :class:`DataSettings`                ``data``, ``synthetic``
+``lab``            :class:`LabSettings`                 ``lab``
 ``preprocessing``  :class:`~vprun.experiment.trial.PreprocessSettings`
                                                         ``preprocess``, ``analysis.n_normalised``
 ``analysis``       :class:`~vprun.experiment.stance_analysis.AnalysisSettings`
@@ -38,18 +39,22 @@ from types import MappingProxyType
 from typing import TYPE_CHECKING, Any
 
 from vprun.studies.sweep import SweepSettings
-from vprun.tslip.engine import SolverSettings
 
 if TYPE_CHECKING:
     from vprun.experiment.stance_analysis import AnalysisSettings
     from vprun.experiment.trial import PreprocessSettings
+    from vprun.io.figshare import FigshareSettings
     from vprun.synthetic.spec import SyntheticSettings
+    from vprun.tslip.engine import SolverSettings
 
-# The stages' own settings classes, imported when first asked for: a simulation job that
-# imports this module does not load the experiment's packages.
+# The stages' own settings classes, imported when first asked for: a job that imports this
+# module loads only the packages of its own stage (no experiment packages in a simulation job,
+# no numba in an experiment job).
 _LAZY = {
     "AnalysisSettings": "vprun.experiment.stance_analysis",
+    "FigshareSettings": "vprun.io.figshare",
     "PreprocessSettings": "vprun.experiment.trial",
+    "SolverSettings": "vprun.tslip.engine",
     "SyntheticSettings": "vprun.synthetic.spec",
 }
 
@@ -70,6 +75,7 @@ __all__ = [
     "FallSettings",
     "FloquetSettings",
     "KvpScanSettings",
+    "LabSettings",
     "MaxDropSettings",
     "ModelSettings",
     "PreprocessSettings",
@@ -125,16 +131,15 @@ class DataSettings:
         ``synthetic``, ``figshare`` or ``local``.
     local_path : str or None
         Dataset folder of a local source.
-    figshare : Mapping
-        The ``data.figshare`` section (read-only); ``vprun.io.figshare`` builds its own
-        settings object from it.
+    figshare : vprun.io.figshare.FigshareSettings
+        Where and how to download (``data.figshare``).
     synthetic : SyntheticSettings
         Settings of the synthetic generator.
     """
 
     source: str
     local_path: str | None
-    figshare: Mapping[str, Any]
+    figshare: FigshareSettings
     synthetic: SyntheticSettings
 
     def __post_init__(self) -> None:
@@ -150,9 +155,33 @@ class DataSettings:
         return cls(
             source=str(data["source"]),
             local_path=None if data.get("local_path") is None else str(data["local_path"]),
-            figshare=_frozen(dict(data.get("figshare", {}))),
+            figshare=__getattr__("FigshareSettings").from_config(dict(data.get("figshare", {}))),
             synthetic=__getattr__("SyntheticSettings").from_config(dict(synthetic)),
         )
+
+
+@dataclass(frozen=True)
+class LabSettings:
+    """The lab that recorded the C3D files (config ``lab``).
+
+    Attributes
+    ----------
+    profile : str
+        Lab profile name under ``config/labs/`` or path of a profile YAML file.
+    plates : str or tuple of int
+        ``auto``, or the 1-based plate numbers of step -1 and step 0.
+    plate_level_tolerance_m : float
+        Largest height difference between a plate's corners (m).
+    """
+
+    profile: str = "contract"
+    plates: str | tuple[int, ...] = "auto"
+    plate_level_tolerance_m: float = 0.005
+
+    @classmethod
+    def from_config(cls, lab: Mapping[str, Any] | None) -> LabSettings:
+        """From the ``lab`` section (absent keys take the defaults)."""
+        return _section(cls, lab or {}, "lab")
 
 
 # --- statistics and comparison --------------------------------------------------------
@@ -273,7 +302,9 @@ class ModelSettings:
         return cls(
             **{n: float(model[n]) for n in names},
             base_gait=_section(BaseGaitSettings, simulation["base_gait"], "simulation.base_gait"),
-            solver=_section(SolverSettings, simulation["solver"], "simulation.solver"),
+            solver=_section(
+                __getattr__("SolverSettings"), simulation["solver"], "simulation.solver"
+            ),
             falls=_section(FallSettings, simulation["falls"], "simulation.falls"),
             n_normalised=int(simulation["n_normalised"]),
         )
@@ -452,6 +483,7 @@ class Settings:
     """Every stage's settings, built once from the validated config."""
 
     data: DataSettings
+    lab: LabSettings
     preprocessing: PreprocessSettings
     analysis: AnalysisSettings
     statistics: StatisticsSettings
@@ -470,6 +502,7 @@ class Settings:
         analysis = config["analysis"]
         return cls(
             data=DataSettings.from_config(config["data"], config["synthetic"]),
+            lab=LabSettings.from_config(config.get("lab")),
             preprocessing=PreprocessSettings.from_config(
                 dict(config["preprocess"]), dict(analysis)
             ),

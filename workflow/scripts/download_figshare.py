@@ -3,11 +3,12 @@
 import logging
 from pathlib import Path
 
-from vprun.io.figshare import download_figshare
+from vprun.io.figshare import FigshareSettings, download_figshare
 from vprun.logs import script_logging
 
 with script_logging(snakemake.log[0]):
     # vprun logs every file and its progress; pooch's own lines would go to the console.
     logging.getLogger("pooch").setLevel(logging.WARNING)
     manifest = Path(snakemake.output.manifest)
-    download_figshare(dict(snakemake.params.figshare), manifest.parent, manifest=manifest)
+    settings = FigshareSettings.from_config(dict(snakemake.params.figshare))
+    download_figshare(settings, manifest.parent, manifest=manifest)

@@ -9,10 +9,11 @@ import pandas as pd
 from vprun.experiment.subject import preprocess_subject
 from vprun.experiment.trial import PreprocessSettings
 from vprun.io.c3d import read_trial
-from vprun.io.lab import lab_profile_from_config
+from vprun.io.lab import lab_profile_for
 from vprun.logs import script_logging
 from vprun.outputs import data_source, write_csv, write_netcdf
 from vprun.provenance import netcdf_provenance
+from vprun.settings import LabSettings
 
 with script_logging(snakemake.log[0]):
     log = logging.getLogger("vprun")
@@ -25,7 +26,7 @@ with script_logging(snakemake.log[0]):
     dataset = Path(snakemake.input.trials).parent
 
     # the lab profile (a config/labs/ file) is read before moving into the dataset folder
-    lab = lab_profile_from_config(snakemake.params.lab)
+    lab = lab_profile_for(LabSettings.from_config(snakemake.params.lab))
 
     def read_in_dataset(path):
         """Read a trial by its dataset-relative path, so that messages name it that way too."""

@@ -235,7 +235,7 @@ def comparison_table(
     *,
     dz: float,
     pairs: Sequence[tuple[str, int]] = PAIRS,
-    paper: Mapping[str, Mapping] = PAPER_VALUES,
+    paper: Mapping[str, Mapping[str, Mapping[str | int, float] | str]] = PAPER_VALUES,
     pothole: xr.Dataset | None = None,
 ) -> pd.DataFrame:
     """Tidy comparison table: one row per quantity and (condition, step) pair.

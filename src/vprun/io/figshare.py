@@ -1305,7 +1305,7 @@ def _clean_staging(staging: Path) -> None:
 
 
 def download_figshare(
-    settings: FigshareSettings | Mapping[str, Any],
+    settings: FigshareSettings,
     out_dir: str | os.PathLike[str],
     *,
     manifest: str | os.PathLike[str] | None = None,
@@ -1315,7 +1315,7 @@ def download_figshare(
     Parameters
     ----------
     settings
-        :class:`FigshareSettings` or the ``data.figshare`` config section.
+        Where and how to download (``FigshareSettings.from_config`` of ``data.figshare``).
     out_dir
         Download folder (``data/raw/figshare``); files land in ``out_dir/files/``.
     manifest
@@ -1328,8 +1328,6 @@ def download_figshare(
     pandas.DataFrame
         The manifest: ``name, size, md5, source_url`` (size in bytes), sorted by name.
     """
-    if not isinstance(settings, FigshareSettings):
-        settings = FigshareSettings.from_config(settings)
     out_dir = Path(out_dir)
     manifest = Path(manifest) if manifest is not None else out_dir / "MANIFEST.csv"
     manifest.unlink(missing_ok=True)

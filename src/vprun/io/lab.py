@@ -17,7 +17,8 @@ A profile says
 Profiles are YAML files, shipped under ``config/labs/`` (``contract.yaml``,
 ``plug-in-gait.yaml``); :func:`load_lab_profile` loads one by name or path.
 Which plates carry steps -1 and 0 and the plate-level tolerance come from the
-``lab:`` section of the workflow config (:func:`lab_profile_from_config`).
+``lab:`` section of the workflow config (:func:`lab_profile_for`, from
+:class:`vprun.settings.LabSettings`).
 """
 
 from __future__ import annotations
@@ -28,17 +29,21 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from types import MappingProxyType
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from vprun.constants import CONDITIONS, LANDMARK_LABELS
+
+if TYPE_CHECKING:
+    from vprun.settings import LabSettings
 
 __all__ = [
     "CONTRACT_PROFILE",
     "LabProfile",
     "LabProfileError",
     "available_profiles",
-    "lab_profile_from_config",
+    "lab_profile_for",
     "lab_profile_path",
     "lab_profiles_dir",
     "load_lab_profile",
@@ -361,8 +366,6 @@ def load_lab_profile(name_or_path: str | os.PathLike[str] | LabProfile) -> LabPr
     )
 
 
-def lab_profile_from_config(lab_config: Mapping | None) -> LabProfile:
-    """The profile of a workflow config's ``lab:`` section (``profile``, ``plates``, ``plate_level_tolerance_m``)."""
-    cfg = dict(lab_config or {})
-    profile = load_lab_profile(cfg.get("profile", "contract"))
-    return profile.with_plates(cfg.get("plates", "auto"), cfg.get("plate_level_tolerance_m", 0.005))
+def lab_profile_for(lab: LabSettings) -> LabProfile:
+    """The profile named by ``lab`` (the config's ``lab`` section), with its plates and tolerance."""
+    return load_lab_profile(lab.profile).with_plates(lab.plates, lab.plate_level_tolerance_m)

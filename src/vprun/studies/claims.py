@@ -18,9 +18,6 @@ which do, or the trade-off (the Pareto front of residual vs worst recovery step)
 
 from __future__ import annotations
 
-from collections.abc import Mapping
-from typing import Any
-
 import numpy as np
 import pandas as pd
 import xarray as xr
@@ -96,13 +93,17 @@ def pareto_front(table: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(front, columns=table.columns).reset_index(drop=True)
 
 
-def claims_verdict(table: pd.DataFrame, claims: ClaimsSettings) -> dict[str, Any]:
+#: the verdict's numbers: counts, residuals and drops, setting names and lists of them
+Verdict = dict[str, float | int | str | list[str]]
+
+
+def claims_verdict(table: pd.DataFrame, claims: ClaimsSettings) -> Verdict:
     """Numbers of the verdict: the settings that satisfy both, else the best of each side."""
     fit_max = float(claims.max_step1_residual)
     fits = table["step1_residual"] <= fit_max
     both = table[fits & table["recovers_all_four"]]
     rec = table[table["recovers_all_four"]]
-    out: dict[str, Any] = {
+    out: Verdict = {
         "n_settings": int(len(table)),
         "max_step1_residual": fit_max,
         "within_steps": int(claims.within_steps),
@@ -129,7 +130,7 @@ def claims_verdict(table: pd.DataFrame, claims: ClaimsSettings) -> dict[str, Any
     return out
 
 
-def verdict_sentences(verdict: Mapping[str, Any]) -> str:
+def verdict_sentences(verdict: Verdict) -> str:
     """The verdict in two sentences with the numbers."""
     v = verdict
     w = v["within_steps"]
@@ -162,7 +163,7 @@ def verdict_sentences(verdict: Mapping[str, Any]) -> str:
     return first + " " + second
 
 
-def render_claims_markdown(table: pd.DataFrame, verdict: Mapping[str, Any]) -> str:
+def render_claims_markdown(table: pd.DataFrame, verdict: Verdict) -> str:
     """``recovery_claims.md``: the verdict, the Pareto front and the whole table."""
     front = pareto_front(table)
     lines = [
