@@ -42,7 +42,7 @@ if DATA_SOURCE == "synthetic":
             c3d=DATASET_FILES,
         log:
             log_path("data/generate_synthetic"),
-        # the critical path of a clean build (data -> trial sheet -> preprocessing -> VP) first
+        # the critical path of a clean build (data -> trial sheet -> preprocessing -> VP -> stats) first
         priority: 10
         conda:
             CONDA_ENV
@@ -94,7 +94,7 @@ rule trial_sheet:
         manifest=DATA_MANIFEST,
     log:
         log_path("data/trial_sheet"),
-    # the critical path of a clean build (data -> trial sheet -> preprocessing -> VP) first
+    # the critical path of a clean build (data -> trial sheet -> preprocessing -> VP -> stats) first
     priority: 10
     localrule: True
     conda:

@@ -28,7 +28,7 @@ rule exp_preprocess:
         log_path("exp/preprocess_{subject}"),
     wildcard_constraints:
         subject=EXP_SUBJECT_PATTERN,
-    # the critical path of a clean build (data -> trial sheet -> preprocessing -> VP) first
+    # the critical path of a clean build (data -> trial sheet -> preprocessing -> VP -> stats) first
     priority: 10
     conda:
         CONDA_ENV
@@ -72,7 +72,7 @@ rule exp_virtual_point:
         counts="results/exp/trial_counts.csv",
     log:
         log_path("exp/virtual_point"),
-    # the critical path of a clean build (data -> trial sheet -> preprocessing -> VP) first
+    # the critical path of a clean build (data -> trial sheet -> preprocessing -> VP -> stats) first
     priority: 10
     conda:
         CONDA_ENV
@@ -106,6 +106,8 @@ rule exp_stats:
         ttests="results/exp/stats_vp_ttest_vs_zero.csv",
     log:
         log_path("exp/stats"),
+    # the critical path of a clean build (data -> trial sheet -> preprocessing -> VP -> stats) first
+    priority: 10
     localrule: True
     conda:
         CONDA_ENV

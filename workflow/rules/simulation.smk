@@ -200,32 +200,34 @@ rule table2_and_stepdown_tables:
         "../scripts/sim_tables.py"
 
 
-# One rule per figure (a report caption cannot contain a wildcard).
-for _fig in SIM_FIGURES:
-
-    rule:
-        name:
-            f"figure_{_fig}"
-        input:
-            **{key: SIM_NETCDF[key] for key in SIM_FIGURE_INPUTS[_fig]},
-        output:
-            png=report(
+# The three step-down figures plot the same files: one job draws them all (a job's start-up,
+# Python with matplotlib and xarray, costs more than drawing a figure). Each output has its own
+# report caption.
+rule figures_simulation:
+    input:
+        base=SIM_NETCDF["base"],
+        stepdown=SIM_NETCDF["stepdown"],
+    output:
+        **{
+            f"{_fig}_png": report(
                 f"results/figures/{_fig}.png",
                 caption=f"../report/{_fig}.rst",
                 category="Simulation",
                 subcategory="Figures",
-            ),
-            pdf=f"results/figures/{_fig}.pdf",
-        log:
-            log_path(f"sim/figure_{_fig}"),
-        localrule: True
-        conda:
-            CONDA_ENV
-        params:
-            sim=SIM_STEPDOWN,
-            figure=_fig,
-        script:
-            "../scripts/sim_figures.py"
+            )
+            for _fig in SIM_FIGURES
+        },
+        **{f"{_fig}_pdf": f"results/figures/{_fig}.pdf" for _fig in SIM_FIGURES},
+    log:
+        log_path("sim/figures_simulation"),
+    localrule: True
+    conda:
+        CONDA_ENV
+    params:
+        sim=SIM_STEPDOWN,
+        figures={_fig: list(SIM_FIGURE_INPUTS[_fig]) for _fig in SIM_FIGURES},
+    script:
+        "../scripts/sim_figures.py"
 
 
 # The experiment's pothole: down by simulation.terrain.pothole_dz_m at step 0, back up after

@@ -1,4 +1,4 @@
-"""One simulation figure (wildcard figure), PNG and PDF."""
+"""The step-down figures of the simulation (params.figures: name -> the input keys it plots), PNG and PDF."""
 
 import xarray as xr
 
@@ -9,9 +9,10 @@ from vprun.tslip.figures import make_figure
 
 with script_logging(snakemake.log[0]):
     data = {}
-    for key in snakemake.input.keys():  # only the NetCDF files this figure plots
+    for key in snakemake.input.keys():
         with xr.open_dataset(snakemake.input[key]) as ds:
             data[key] = ds.load()
     model = ModelSettings.from_config(snakemake.params.sim)
-    fig = make_figure(snakemake.params.figure, model=model, **data)
-    save_figure(fig, [snakemake.output.png, snakemake.output.pdf])
+    for name, keys in snakemake.params.figures.items():
+        fig = make_figure(name, model=model, **{key: data[key] for key in keys})
+        save_figure(fig, [snakemake.output[f"{name}_png"], snakemake.output[f"{name}_pdf"]])

@@ -1,4 +1,4 @@
-"""One figure of the studies (wildcard figure), PNG and PDF."""
+"""The figures of the studies (params.figures: name -> the input keys it plots), PNG and PDF."""
 
 import pandas as pd
 import xarray as xr
@@ -10,7 +10,7 @@ from vprun.studies.figures import make_figure
 
 with script_logging(snakemake.log[0]):
     data = {}
-    for key in snakemake.input.keys():  # only the files this figure plots
+    for key in snakemake.input.keys():
         path = snakemake.input[key]
         if path.endswith(".csv"):
             data[key] = pd.read_csv(path)
@@ -18,10 +18,13 @@ with script_logging(snakemake.log[0]):
             with xr.open_dataset(path) as ds:
                 data[key] = ds.load()
     sim = snakemake.params.sim
-    fig = make_figure(
-        snakemake.params.figure,
-        stepdown=StepdownSettings.from_config(sim["stepdown"]),
-        claims=ClaimsSettings.from_config(sim["claims"]) if "claims" in sim else None,
-        **data,
-    )
-    save_figure(fig, [snakemake.output.png, snakemake.output.pdf])
+    stepdown = StepdownSettings.from_config(sim["stepdown"])
+    claims = ClaimsSettings.from_config(sim["claims"])
+    for name, keys in snakemake.params.figures.items():
+        fig = make_figure(
+            name,
+            {key: data[key] for key in keys},
+            stepdown=stepdown,
+            claims=claims if "claims" in keys else None,
+        )
+        save_figure(fig, [snakemake.output[f"{name}_png"], snakemake.output[f"{name}_pdf"]])

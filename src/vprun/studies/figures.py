@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+
 import numpy as np
 import pandas as pd
 import xarray as xr
@@ -248,17 +250,21 @@ FIGURES = {
 
 def make_figure(
     name: str,
+    data: Mapping[str, xr.Dataset | pd.DataFrame],
+    /,
     *,
     stepdown: StepdownSettings | None = None,
     claims: ClaimsSettings | None = None,
-    **data: xr.Dataset | pd.DataFrame,
 ):
-    """Figure ``name`` (a key of :data:`FIGURES`) from the files it plots (keyword = input key).
+    """Figure ``name`` (a key of :data:`FIGURES`) from the files it plots.
 
-    ``sim_kvp_scan`` needs ``stepdown`` (its steps per gait), ``sim_claims`` needs ``claims``.
+    ``data`` maps the workflow's input keys (``kvp_scan``, ``sweep``, ``floquet``,
+    ``stability_map``: datasets; ``claims``: the recovery-claims table) to the loaded files.
+    ``sim_kvp_scan`` needs ``stepdown`` (its steps per gait), ``sim_claims`` needs ``claims``
+    (the settings of the claims check, not the table).
     """
     if name not in FIGURES:
         raise ValueError(f"unknown study figure {name!r}; known: {sorted(FIGURES)}")
-    fig = FIGURES[name](data, stepdown=stepdown, claims=claims)
+    fig = FIGURES[name](dict(data), stepdown=stepdown, claims=claims)
     fig.tight_layout()
     return fig

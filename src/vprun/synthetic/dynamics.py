@@ -28,9 +28,9 @@ from scipy.integrate._ivp import common as _ivp_common
 from scipy.integrate._ivp.lsoda import LsodaDenseOutput as _LsodaDenseOutput
 from scipy.integrate._odepack import lsoda as _lsoda_step
 
-_OdeSolution = _ivp_common.OdeSolution
-
 from vprun import constants
+
+_OdeSolution = _ivp_common.OdeSolution
 
 __all__ = [
     "G",
@@ -310,7 +310,9 @@ _SQUARE = 2.0
 
 
 @njit(cache=True)
-def _stance_rhs(t, y, p, b, w, square):  # pragma: no cover - compiled; tests compare it with the reference
+def _stance_rhs(
+    t, y, p, b, w, square
+):  # pragma: no cover - compiled; tests compare it with the reference
     """Compiled :func:`stance_rhs_python`: ``(vx, vz, ax, az)`` at time ``t`` (s), state ``y``."""
     t_td, dur, amp, kappa = p[0], p[1], p[2], p[3]
     cx0, travel, cz, vpx, vpz = p[4], p[5], p[6], p[7], p[8]
@@ -374,13 +376,18 @@ class _LazyInterpolants(Sequence):
             out = self._built[i] = _LsodaDenseOutput(t_old, t, h, order, yh)
         return out
 
+    def evaluate(self, i: int, t: np.ndarray) -> np.ndarray:
+        """Interpolant ``i`` at the times ``t`` (1-D): ``LsodaDenseOutput._call_impl``, operation by operation."""
+        out = self[i]
+        return np.dot(out.yh, ((t - out.t) / out.h) ** out.p[:, None])
+
 
 class _LsodaSolution(_OdeSolution):
     """``scipy.integrate.OdeSolution`` of LSODA steps, evaluated group by group as scipy does.
 
     scipy's ``__call__`` groups the sorted times by step with one Python iteration per time;
-    this one finds the groups with numpy and then does, per group, scipy's arithmetic
-    (``LsodaDenseOutput._call_impl``) on the same interpolant, so the values are the same bits.
+    this one finds the groups with numpy and then does, per group, scipy's arithmetic on the
+    same interpolant, so the values are the same bits.
     """
 
     def __call__(self, t):
@@ -395,12 +402,11 @@ class _LsodaSolution(_OdeSolution):
         segments -= 1
         segments[segments < 0] = 0
         segments[segments > self.n_segments - 1] = self.n_segments - 1
-        starts = np.flatnonzero(np.r_[True, segments[1:] != segments[:-1]])
-        ends = np.r_[starts[1:], segments.size]
-        ys = [
-            self.interpolants[segments[a]]._call_impl(t_sorted[a:b])
-            for a, b in zip(starts.tolist(), ends.tolist())
-        ]
+        starts = np.flatnonzero(np.r_[True, segments[1:] != segments[:-1]]).tolist()
+        ends = [*starts[1:], segments.size]
+        evaluate = self.interpolants.evaluate
+        segs = segments.tolist()
+        ys = [evaluate(segs[a], t_sorted[a:b]) for a, b in zip(starts, ends, strict=True)]
         return np.hstack(ys)[:, reverse]
 
 
@@ -443,7 +449,15 @@ def _lsoda_dense(fun, t0: float, t1: float, y0, *, rtol: float, atol: float, arg
         # what LSODA._dense_output_impl reads: order and step of the last step, the Nordsieck array
         order = iwork[13]
         interpolants.append(
-            (t_old, t, rwork[11], rwork[10], order, iwork[14], rwork[20 : 20 + (order + 1) * n].copy())
+            (
+                t_old,
+                t,
+                rwork[11],
+                rwork[10],
+                order,
+                iwork[14],
+                rwork[20 : 20 + (order + 1) * n].copy(),
+            )
         )
         if len(ts) > 1 and ts[-1] == t:
             interpolants.pop()
