@@ -1,9 +1,14 @@
-"""Whole-pipeline budgets (issue 5, item 6): run on demand, not a test.
+"""Whole-pipeline budgets (issue 5, item 6; issue 14, item 4): run on demand, not a test.
 
 Measures, in a temporary copy of the project with the default (paper-scale) config:
 
 * a clean ``snakemake -c2`` build (issue 14 target ≤ 45 s on a 2-core machine at low load;
-  issue 5: ≤ 300 s), with the CPU time of all its processes,
+  issue 5: ≤ 300 s), with the CPU time of all its processes (a load-independent figure: with two
+  cores, 45 s wall needs a CPU total of about 80 s or less),
+* where the clean build's time goes: per rule, the jobs, their wall time (Snakemake's log) and
+  the CPU time of their Python processes (``benchmarks/jobcpu/sitecustomize.py`` on
+  ``PYTHONPATH`` records each process's CPU at exit), the Snakemake process itself, and the
+  critical path (the longest chain of the rule graph, each rule weighted with its longest job),
 * a no-op rerun, best of three (issue 14 target ≤ 2 s, also where the SLURM client tools are
   installed but no controller answers; the record says whether ``scontrol`` is installed and
   whether the SLURM executor plugin is),
@@ -13,18 +18,22 @@ and, with ``--twice``, a second clean build in another copy whose
 ``results/MANIFEST.sha256`` must equal the first (issue 6: two clean builds of
 the default config give identical manifests). Writes the figures to
 ``results/benchmarks/pipeline.json`` of this checkout, with the 1-minute load average before and
-after each measurement (the machine is shared).
+after each measurement (the machine is shared). ``docs/benchmarks.md`` keeps the latest figures.
 
 Usage::
 
-    .venv/bin/python benchmarks/bench_pipeline.py [--twice]
+    .venv/bin/python benchmarks/bench_pipeline.py [--twice] [--out FILE]
 """
 
 from __future__ import annotations
 
+import argparse
+import collections
+import datetime
 import importlib.util
 import json
 import os
+import re
 import resource
 import shutil
 import subprocess
@@ -38,6 +47,15 @@ import yaml
 ROOT = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent
 ITEMS = ("Snakefile", "workflow", "config", "data", "src", "pyproject.toml")
+JOB_CPU_HOOK = Path(__file__).resolve().parent / "jobcpu"
+# Snakemake's log: "[Sun Dec 20 09:00:01 2026]" then "rule NAME:"/"localrule NAME:" ... "jobid: N",
+# or "Finished jobid: N (Rule: NAME)"
+_STAMP = re.compile(r"^\[(\w{3} \w{3} +\d+ \d\d:\d\d:\d\d \d{4})\]$")
+_START = re.compile(r"^(?:local)?rule (\w+):$")
+_JOBID = re.compile(r"^\s+jobid: (\d+)$")
+_FINISHED = re.compile(r"^Finished jobid: (\d+) \(Rule: (\w+)\)$")
+# a job's Python process: Snakemake runs ".snakemake/scripts/tmpXXXX.<script>.py"
+_SCRIPT = re.compile(r"tmp\w+\.(\w+)\.py$")
 
 
 def _cpu_children() -> float:
@@ -49,8 +67,16 @@ def _load() -> float:
     return round(os.getloadavg()[0], 2)
 
 
-def _snakemake(work: Path, *args: str) -> float:
+def _snakemake(work: Path, *args: str, cpu_log: Path | None = None) -> float:
     env = dict(os.environ, PATH=f"{BIN}{os.pathsep}{os.environ.get('PATH', '')}")
+    env.pop(
+        "NUMBA_CACHE_DIR", None
+    )  # the copy's own .numba-cache (common.smk): a clean build compiles
+    if cpu_log is not None:
+        env["PYTHONPATH"] = os.pathsep.join(
+            [str(JOB_CPU_HOOK), *filter(None, [os.environ.get("PYTHONPATH")])]
+        )
+        env["VPRUN_JOB_CPU_LOG"] = str(cpu_log)
     t0 = time.perf_counter()
     proc = subprocess.run(
         [str(BIN / "snakemake"), "-c2", *args], cwd=work, env=env, capture_output=True, text=True
@@ -71,18 +97,114 @@ def _copy(work: Path) -> None:
             shutil.copy2(src, work / item)
 
 
+def job_times(log_text: str) -> list[dict]:
+    """Jobs of a Snakemake log: rule, start and end (s after the first job started)."""
+    stamp, pending, started, jobs = None, None, {}, []
+    for line in log_text.splitlines():
+        if m := _STAMP.match(line):
+            stamp = datetime.datetime.strptime(m.group(1), "%a %b %d %H:%M:%S %Y").timestamp()
+        elif m := _START.match(line):
+            pending = (m.group(1), stamp)
+        elif (m := _JOBID.match(line)) and pending is not None:
+            started[int(m.group(1))] = pending
+            pending = None
+        elif m := _FINISHED.match(line):
+            rule, t0 = started.pop(int(m.group(1)), (m.group(2), stamp))
+            jobs.append({"rule": rule, "start": t0, "end": stamp})
+    if not jobs:
+        return []
+    origin = min(j["start"] for j in jobs)
+    return [
+        {"rule": j["rule"], "start_s": j["start"] - origin, "end_s": j["end"] - origin}
+        for j in jobs
+    ]
+
+
+def process_cpu(cpu_log: Path) -> dict[str, dict]:
+    """CPU time of the build's Python processes, by job script (and the Snakemake process)."""
+    out = collections.defaultdict(lambda: {"n": 0, "cpu_s": 0.0})
+    if not cpu_log.is_file():
+        return {}
+    for line in cpu_log.read_text().splitlines():
+        rec = json.loads(line)
+        argv = " ".join(rec["argv"])
+        m = _SCRIPT.search(argv)
+        name = m.group(1) if m else "snakemake" if "snakemake" in argv else "other"
+        out[name]["n"] += 1
+        out[name]["cpu_s"] += rec["cpu_s"]
+    return {
+        k: {"n": v["n"], "cpu_s": round(v["cpu_s"], 2)}
+        for k, v in sorted(out.items(), key=lambda kv: -kv[1]["cpu_s"])
+    }
+
+
+def critical_path(rulegraph_dot: str, jobs: list[dict]) -> dict:
+    """Longest chain of the rule graph, each rule weighted with its longest job's wall time (s)."""
+    labels = dict(re.findall(r'^\s*(\d+)\[label = "(\w+)"', rulegraph_dot, re.M))
+    edges = re.findall(r"^\s*(\d+) -> (\d+)", rulegraph_dot, re.M)
+    wall = collections.defaultdict(float)
+    for j in jobs:
+        wall[j["rule"]] = max(wall[j["rule"]], j["end_s"] - j["start_s"])
+    preds = collections.defaultdict(list)
+    for a, b in edges:  # Snakemake draws input -> consumer
+        preds[labels.get(b, b)].append(labels.get(a, a))
+    best: dict[str, tuple[float, list[str]]] = {}
+
+    def longest(rule: str) -> tuple[float, list[str]]:
+        if rule not in best:
+            chains = [longest(p) for p in preds[rule]]
+            length, chain = max(chains, default=(0.0, []))
+            best[rule] = (length + wall[rule], [*chain, rule])
+        return best[rule]
+
+    length, chain = max((longest(r) for r in set(labels.values())), default=(0.0, []))
+    return {"wall_s": round(length, 1), "rules": chain, "rule_wall_s": [wall[r] for r in chain]}
+
+
+def clean_build_breakdown(work: Path, cpu_log: Path) -> dict:
+    """Per rule (jobs, summed job wall), per job script (CPU), the critical path of a finished build."""
+    logs = sorted((work / ".snakemake" / "log").glob("*.snakemake.log"))
+    jobs = job_times(logs[0].read_text()) if logs else []
+    per_rule = collections.defaultdict(lambda: {"n_jobs": 0, "wall_s": 0.0})
+    for j in jobs:
+        per_rule[j["rule"]]["n_jobs"] += 1
+        per_rule[j["rule"]]["wall_s"] += j["end_s"] - j["start_s"]
+    dot = subprocess.run(
+        [str(BIN / "snakemake"), "--rulegraph", "-F"],
+        cwd=work,
+        capture_output=True,
+        text=True,
+        env=dict(os.environ, PATH=f"{BIN}{os.pathsep}{os.environ.get('PATH', '')}"),
+    ).stdout
+    return {
+        "n_jobs": len(jobs),
+        "rules": dict(sorted(per_rule.items(), key=lambda kv: -kv[1]["wall_s"])),
+        "cpu_by_script": process_cpu(cpu_log),
+        "critical_path": critical_path(dot, jobs),
+        "jobs": jobs,
+    }
+
+
 def main() -> None:
-    twice = "--twice" in sys.argv[1:]
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--twice", action="store_true", help="a second clean build, manifests compared")
+    ap.add_argument("--out", default=str(ROOT / "results" / "benchmarks" / "pipeline.json"))
+    ap.add_argument("--save-manifest", help="copy the clean build's MANIFEST.sha256 here")
+    args = ap.parse_args()
     identical = None
     loads = {"before_clean": _load()}
     with tempfile.TemporaryDirectory(prefix="vprun-bench-") as tmp:
         work = Path(tmp) / "proj"
         _copy(work)
+        cpu_log = Path(tmp) / "job_cpu.jsonl"
         cpu0 = _cpu_children()
-        clean = _snakemake(work)
+        clean = _snakemake(work, cpu_log=cpu_log)
         clean_cpu = _cpu_children() - cpu0
         loads["after_clean"] = _load()
-        if twice:
+        breakdown = clean_build_breakdown(work, cpu_log)
+        if args.save_manifest:
+            shutil.copy2(work / "results" / "MANIFEST.sha256", args.save_manifest)
+        if args.twice:
             other = Path(tmp) / "proj2"
             _copy(other)
             _snakemake(other)
@@ -92,20 +214,26 @@ def main() -> None:
             if not identical:
                 diff = sorted(set(first.splitlines()) ^ set(second.splitlines()))
                 print("manifests differ:\n" + "\n".join(diff[:40]), file=sys.stderr)
+            shutil.rmtree(other)
         loads["before_noop"] = _load()
-        noop = min(_snakemake(work) for _ in range(3))
+        noops = [_snakemake(work) for _ in range(3)]
         loads["after_noop"] = _load()
         cfg = yaml.safe_load((work / "config" / "config.yaml").read_text())
         k_vp = cfg["simulation"]["controller"]["k_vp"]
         (work / "kvp.yaml").write_text(
             yaml.safe_dump({"simulation": {"controller": {"k_vp": k_vp * 1.1}}})
         )
+        loads["before_k_vp"] = _load()
         rerun = _snakemake(work, "--configfile", "config/config.yaml", "kvp.yaml")
+        loads["after_k_vp"] = _load()
     record = {
+        "date_utc": datetime.datetime.now(datetime.UTC).strftime("%Y-%m-%d %H:%M"),
         "clean_build_s": round(clean, 2),
         "clean_build_target_s": 45,
         "clean_build_cpu_s": round(clean_cpu, 2),
-        "noop_rerun_s": round(noop, 2),
+        "clean_build_cpu_target_s": 80,
+        "noop_rerun_s": round(min(noops), 2),
+        "noop_reruns_s": [round(v, 2) for v in noops],
         "noop_rerun_target_s": 2,
         "scontrol_installed": shutil.which("scontrol") is not None,
         "slurm_executor_plugin_installed": importlib.util.find_spec(
@@ -118,11 +246,15 @@ def main() -> None:
         "two_clean_builds_identical_manifests": identical,
         "cores": 2,
         "cpu_count": os.cpu_count(),
+        "clean_build": breakdown,
     }
-    out = ROOT / "results" / "benchmarks" / "pipeline.json"
+    out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(record, indent=2) + "\n")
-    print(json.dumps(record, indent=2))
+    summary = {k: v for k, v in record.items() if k != "clean_build"}
+    summary["cpu_by_script"] = breakdown["cpu_by_script"]
+    summary["critical_path"] = breakdown["critical_path"]
+    print(json.dumps(summary, indent=2))
 
 
 if __name__ == "__main__":

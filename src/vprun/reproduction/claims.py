@@ -187,7 +187,9 @@ def _claim(raw: Mapping[str, Any]) -> Claim:
 def load_claims(path: str | os.PathLike[str]) -> list[Claim]:
     """Read and check the registry; claims come back in the paper's section order (stable)."""
     with open(Path(path), encoding="utf-8") as fh:
-        doc = yaml.safe_load(fh)
+        # libyaml's parser when PyYAML has it (the registry is read whenever the workflow is parsed;
+        # the pure-Python parser takes seconds for it), with the same safe constructors
+        doc = yaml.load(fh, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))  # noqa: S506
     if not isinstance(doc, Mapping) or not isinstance(doc.get("claims"), Sequence):
         raise ClaimsError(f"{path}: expected a mapping with a 'claims' list")
     claims = [_claim(c) for c in doc["claims"]]

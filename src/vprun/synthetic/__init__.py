@@ -6,8 +6,21 @@ See :mod:`vprun.synthetic.generate` (trials and dataset folder),
 (settings, scales, subject truths).
 """
 
-from vprun.synthetic.generate import SyntheticTrial, generate_dataset, generate_trial
 from vprun.synthetic.spec import SCALES, SubjectTruth, SyntheticSettings, draw_subjects, trial_list
+
+#: Names of :mod:`vprun.synthetic.generate`, imported when first used: the workflow reads the
+#: settings and the trial list (spec) when it parses, and the generator's imports (scipy, numba,
+#: ezc3d) would add a second or more to every ``snakemake`` call.
+_GENERATE_NAMES = ("SyntheticTrial", "generate_dataset", "generate_trial")
+
+
+def __getattr__(name: str):
+    if name in _GENERATE_NAMES:
+        from vprun.synthetic import generate
+
+        return getattr(generate, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
 
 __all__ = [
     "SCALES",
