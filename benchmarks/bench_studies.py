@@ -13,7 +13,12 @@ writes ``results/benchmarks/studies.json``:
 Targets: 100,000 gaits in <= 15 min wall with -c2; <= 15 ms CPU per gait at N = 10,000;
 start-up < 10 % of a job. It is a benchmark, not a test.
 
-Usage: ``.venv/bin/python benchmarks/bench_studies.py [--n 100000] [--chunk-size 2000]``
+At N = 100,000 the default chunks of 2,500 points make 40 equal jobs of about 30 s CPU each, so
+the start-up of a job (about 1.5 s: interpreter, imports, numba cache) stays near 5 %, and with
+about 12 ms CPU per gait the two cores need about 10 min. ``--plan`` prints the jobs and that
+estimate (from the last ``studies.json``) without running anything.
+
+Usage: ``.venv/bin/python benchmarks/bench_studies.py [--n 100000] [--chunk-size 2500] [--plan]``
 """
 
 from __future__ import annotations
@@ -44,7 +49,7 @@ def sweep_grid(n: int, chunk_size: int) -> dict:
     return {
         "dz_m": [round(-0.004 * i, 3) for i in range(1, 101)],
         "r_vp_m": [0.2, 0.25, 0.3, 0.35],
-        "theta_vp_deg": [-180.0],
+        "theta_vp_offset_deg": [0.0],
         "speed_m_per_s": [5.0],
         "k_vp": [float(v) for v in np.round(np.linspace(0.05, 0.2, n_kvp), 6)],
         "chunk_size": chunk_size,
@@ -52,14 +57,54 @@ def sweep_grid(n: int, chunk_size: int) -> dict:
     }
 
 
+def sweep_jobs(grid: dict) -> list[int]:
+    """Points of each sweep job of ``grid`` merged over the default config's sweep section."""
+    from vprun.studies.sweep import SweepSettings, chunk_points
+
+    config = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+    sweep = SweepSettings.from_config({**config["simulation"]["sweep"], **grid})
+    return [len(points) for points in chunk_points(sweep).values()]
+
+
+def plan(n_gaits: int, grid: dict, last: Path) -> dict:
+    """Jobs of a run and its wall time estimated from the last record (CPU per gait, start-up)."""
+    jobs = sweep_jobs(grid)
+    n_jobs, chunk_size = len(jobs), grid["chunk_size"]
+    out = {
+        "n_gaits": n_gaits,
+        "gaits_in_jobs": sum(jobs),
+        "chunk_size": chunk_size,
+        "n_jobs": n_jobs,
+        "largest_job": max(jobs),
+        "smallest_job": min(jobs),
+        "cores": 2,
+    }
+    if last.is_file():
+        rec = json.loads(last.read_text())
+        cpu = rec["cpu_s_per_gait"] * n_gaits
+        out |= {
+            "from_record": {k: rec[k] for k in ("n_gaits", "cpu_s_per_gait", "startup_fraction")},
+            "cpu_s_estimate": round(cpu, 1),
+            "wall_s_estimate_at_low_load": round(cpu / 2, 1),
+            "wall_s_target": 900,
+        }
+    return out
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--n", type=int, default=100_000, help="about this many gaits")
-    ap.add_argument("--chunk-size", type=int, default=2000, help="grid points per job")
+    ap.add_argument("--chunk-size", type=int, default=2500, help="grid points per job")
     ap.add_argument("--out", default=str(ROOT / "results" / "benchmarks" / "studies.json"))
+    ap.add_argument(
+        "--plan", action="store_true", help="print the jobs and an estimate, run nothing"
+    )
     args = ap.parse_args()
     grid = sweep_grid(args.n, args.chunk_size)
     n_gaits = len(grid["dz_m"]) * len(grid["r_vp_m"]) * len(grid["k_vp"])
+    if args.plan:
+        print(json.dumps(plan(n_gaits, grid, Path(args.out)), indent=2))
+        return
     load_before = os.getloadavg()[0]
     with tempfile.TemporaryDirectory(prefix="vprun-studies-") as tmp:
         work = Path(tmp)
@@ -107,6 +152,8 @@ def main() -> None:
     if points != n_gaits:
         sys.exit(f"the chunk logs account for {points} of {n_gaits} gaits")
     result = {
+        "date_utc": time.strftime("%Y-%m-%d %H:%M", time.gmtime()),
+        "command": " ".join(["benchmarks/bench_studies.py", *sys.argv[1:]]),
         "n_gaits": n_gaits,
         "wall_s": round(wall, 2),
         "cpu_s": round(cpu, 2),

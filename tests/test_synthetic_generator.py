@@ -7,6 +7,7 @@ written here independently of the generator.
 from __future__ import annotations
 
 import hashlib
+from dataclasses import replace
 
 import numpy as np
 import pandas as pd
@@ -383,3 +384,108 @@ def test_end_of_net_braking_is_well_defined(trials):
             # near the crossing Fx changes sign exactly once
             near = fx[max(k - 15, 0) : k + 15]
             assert np.count_nonzero(np.diff(np.sign(near)) != 0) == 1
+
+
+# --- the compiled stance integration gives the bits of the reference (pure Python RHS, solve_ivp)
+
+SCATTERED = StanceSpec(
+    t_td=0.1,
+    duration=0.17,
+    amplitude_n=3500.0,
+    skew=0.15,
+    cop_x_td=0.3,
+    cop_travel=0.12,
+    cop_y=0.0,
+    cop_z=0.0,
+    vp_x=-0.03,
+    vp_z=-0.3,
+    impact_n=600.0,
+    impact_s=0.01,
+    impact_angle=-0.6,
+    impact_swing=0.9,
+    scatter=(0.05, -0.03, 0.02, 0.01, -0.04),
+    mass_kg=75.0,
+    scatter_notch=0.45,
+)
+
+
+def _bits(a) -> np.ndarray:
+    return np.ascontiguousarray(np.asarray(a, dtype=float)).view(np.int64)
+
+
+@pytest.mark.parametrize("scatter", [SCATTERED.scatter, ()])
+def test_compiled_stance_rhs_gives_the_bits_of_the_python_reference(scatter):
+    from vprun.synthetic.dynamics import _SQUARE, _stance_parameters, _stance_rhs, stance_rhs_python
+
+    spec = replace(SCATTERED, scatter=scatter)
+    reference = stance_rhs_python(spec)
+    args = (*_stance_parameters(spec), _SQUARE)
+    rng = np.random.default_rng(7)
+    # most times inside the impact transient, where Python's x ** 2 (C pow) and x * x differ in
+    # the last bit for about one x in a thousand (a compiled x * x fails here)
+    t = np.r_[
+        spec.t_td + rng.uniform(0.0, spec.impact_s, 8000),
+        rng.uniform(spec.t_td - 0.01, spec.t_to + 0.01, 2000),
+    ]
+    y = np.column_stack(
+        [
+            rng.normal(0.3, 0.2, t.size),
+            rng.normal(1.0, 0.05, t.size),
+            rng.normal(5.0, 0.1, t.size),
+            rng.normal(0.0, 1.0, t.size),
+        ]
+    )
+    got = np.array([_stance_rhs(float(ti), yi, *args) for ti, yi in zip(t, y, strict=True)])
+    want = np.array([reference(float(ti), yi) for ti, yi in zip(t, y, strict=True)])
+    assert np.array_equal(_bits(got), _bits(want)), int((_bits(got) != _bits(want)).sum())
+
+
+@pytest.mark.parametrize("scatter", [SCATTERED.scatter, ()])
+def test_compiled_stance_integration_equals_solve_ivp_bit_for_bit(scatter):
+    spec = replace(SCATTERED, scatter=scatter)
+    state = [0.0, 1.0, 5.0, -0.8]
+    fast = simulate_stance(state, stance=spec)
+    ref = simulate_stance(state, stance=spec, compiled=False)
+    assert np.array_equal(_bits(fast.ts), _bits(ref.ts))
+    rng = np.random.default_rng(3)
+    for t in (
+        np.linspace(spec.t_td, spec.t_to, 2001),  # sorted, several times per step
+        rng.uniform(spec.t_td, spec.t_to, 500),  # unsorted
+        np.r_[ref.ts[::7], ref.ts[-1]],  # on the step boundaries
+    ):
+        assert np.array_equal(_bits(fast(t)), _bits(ref(t)))
+    for t in (spec.t_td, 0.5 * (spec.t_td + spec.t_to), spec.t_to):
+        assert np.array_equal(_bits(fast(t)), _bits(ref(t)))
+
+
+def test_a_trial_from_the_compiled_path_is_the_reference_trial(monkeypatch):
+    import functools
+
+    import vprun.synthetic.generate as generate
+
+    subject = draw_subjects(SMALL)[1]
+    fast = generate_trial(subject, "C10", 2, settings=SMALL, subject_index=1)
+    monkeypatch.setattr(
+        generate, "simulate_stance", functools.partial(simulate_stance, compiled=False)
+    )
+    ref = generate_trial(subject, "C10", 2, settings=SMALL, subject_index=1)
+    for name in ("markers", "com_analog", "grf", "plate_cop", "plate_signals"):
+        assert np.array_equal(_bits(getattr(fast, name)), _bits(getattr(ref, name))), name
+    assert (
+        pd.DataFrame(fast.truth)
+        .drop(columns="_lines")
+        .equals(pd.DataFrame(ref.truth).drop(columns="_lines"))
+    )
+
+
+def test_the_workflow_reads_the_synthetic_settings_without_the_generator():
+    import subprocess
+    import sys
+
+    code = (
+        "import sys; from vprun.synthetic.spec import trial_list; import vprun.synthetic; "
+        "print(sorted(m for m in ('vprun.synthetic.generate', 'numba', 'scipy.integrate') "
+        "if m in sys.modules))"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[]", out.stdout

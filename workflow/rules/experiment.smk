@@ -159,75 +159,40 @@ register_targets(
 )
 
 
-rule exp_fig_grf_vectors:
+# One job draws the three experimental figures (a job's start-up, Python with matplotlib, pandas
+# and xarray, costs more than drawing a figure). Each output has its own report caption.
+EXP_FIGURES = ("grf_vectors", "vp_by_condition", "grf_mean")
+
+
+rule exp_figures:
     input:
         stances="results/exp/stances.csv",
+        vp="results/exp/vp_per_subject.csv",
         nc=per_subject("results/exp/preprocessed/{subject}.nc"),
     output:
-        png=report(
-            "results/figures/exp_grf_vectors.png",
-            caption="../report/exp_grf_vectors.rst",
-            category="Experiment",
-            subcategory="Figures",
-        ),
-        pdf="results/figures/exp_grf_vectors.pdf",
+        **{
+            f"{_name}_png": report(
+                f"results/figures/exp_{_name}.png",
+                caption=f"../report/exp_{_name}.rst",
+                category="Experiment",
+                subcategory="Figures",
+            )
+            for _name in EXP_FIGURES
+        },
+        **{f"{_name}_pdf": f"results/figures/exp_{_name}.pdf" for _name in EXP_FIGURES},
     log:
-        log_path("exp/fig_grf_vectors"),
+        log_path("exp/figures"),
     localrule: True
     conda:
         CONDA_ENV
     params:
         data_source=DATA_SOURCE,
-        conditions=["V0", "C10"],
+        # the representative trials of the GRF-vector figure
+        example_conditions=["V0", "C10"],
+        conditions=config["analysis"]["stats_conditions"],
         analysis={k: config["analysis"][k] for k in ("drop_fraction", "r2_instants")},
     script:
-        "../scripts/exp_fig_grf_vectors.py"
-
-
-rule exp_fig_vp_by_condition:
-    input:
-        vp="results/exp/vp_per_subject.csv",
-    output:
-        png=report(
-            "results/figures/exp_vp_by_condition.png",
-            caption="../report/exp_vp_by_condition.rst",
-            category="Experiment",
-            subcategory="Figures",
-        ),
-        pdf="results/figures/exp_vp_by_condition.pdf",
-    log:
-        log_path("exp/fig_vp_by_condition"),
-    localrule: True
-    conda:
-        CONDA_ENV
-    params:
-        data_source=DATA_SOURCE,
-        conditions=config["analysis"]["stats_conditions"],
-    script:
-        "../scripts/exp_fig_vp_by_condition.py"
-
-
-rule exp_fig_grf_mean:
-    input:
-        nc=per_subject("results/exp/preprocessed/{subject}.nc"),
-    output:
-        png=report(
-            "results/figures/exp_grf_mean.png",
-            caption="../report/exp_grf_mean.rst",
-            category="Experiment",
-            subcategory="Figures",
-        ),
-        pdf="results/figures/exp_grf_mean.pdf",
-    log:
-        log_path("exp/fig_grf_mean"),
-    localrule: True
-    conda:
-        CONDA_ENV
-    params:
-        data_source=DATA_SOURCE,
-        conditions=config["analysis"]["stats_conditions"],
-    script:
-        "../scripts/exp_fig_grf_mean.py"
+        "../scripts/exp_figures.py"
 
 
 register_targets(
