@@ -102,7 +102,9 @@ def _dag_outputs(targets):
     seen, outputs, queue = set(), set(), [str(t) for t in targets]
     while queue:
         path = queue.pop()
-        if path in seen:
+        # an output already listed belongs to a job already followed (its inputs are queued):
+        # the dataset's C3D files would otherwise each search the generator's 500 outputs again
+        if path in seen or path in outputs:
             continue
         seen.add(path)
         for r in rules_:
