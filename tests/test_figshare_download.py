@@ -40,7 +40,7 @@ from vprun.io.figshare import (
 def sleeps(monkeypatch):
     """Record the backoff delays instead of waiting."""
     delays: list[float] = []
-    monkeypatch.setattr(figshare, "_sleep", delays.append)
+    monkeypatch.setattr(figshare.common, "_sleep", delays.append)
     return delays
 
 
@@ -322,7 +322,7 @@ class _FullDisk:
 def test_disk_full_is_a_clear_error_and_leaves_no_partial_file(fake, sleeps, tmp_path, monkeypatch):
     fake.add(101, "a.bin", payload(1))
     fake.add(102, "b.bin", payload(2))
-    monkeypatch.setattr(figshare, "_open_output", lambda path: _FullDisk(path, limit=100_000))
+    monkeypatch.setattr(figshare.transfer, "_open_output", lambda path: _FullDisk(path, limit=100_000))
     with pytest.raises(FigshareDownloadError) as err:
         download_figshare(fake.settings(), tmp_path)
     msg = str(err.value)
@@ -334,7 +334,7 @@ def test_disk_full_is_a_clear_error_and_leaves_no_partial_file(fake, sleeps, tmp
     assert not (tmp_path / ".partial").exists()
     assert not (tmp_path / "MANIFEST.csv").exists()
     # with space again, a rerun completes
-    monkeypatch.setattr(figshare, "_open_output", lambda path: open(path, "wb"))  # noqa: SIM115
+    monkeypatch.setattr(figshare.transfer, "_open_output", lambda path: open(path, "wb"))  # noqa: SIM115
     download_figshare(fake.settings(), tmp_path)
     assert (tmp_path / "files" / "a.bin").read_bytes() == payload(1)
     assert (tmp_path / "files" / "b.bin").read_bytes() == payload(2)
@@ -614,7 +614,7 @@ class _CountingFile:
 @pytest.fixture()
 def counting(monkeypatch):
     _CountingFile.written = []
-    monkeypatch.setattr(figshare, "_open_output", _CountingFile)
+    monkeypatch.setattr(figshare.transfer, "_open_output", _CountingFile)
     return _CountingFile.written
 
 
@@ -676,7 +676,7 @@ def test_retries_stop_when_the_next_would_start_after_the_deadline(fake, tmp_pat
     fake.add(101, "a.bin", payload(1))
     fake.fail("/ndownloader/files/101", *[{"status": 503}] * 5)
     waited: list[float] = []
-    monkeypatch.setattr(figshare, "_sleep", waited.append)
+    monkeypatch.setattr(figshare.common, "_sleep", waited.append)
     with pytest.raises(FigshareDownloadError) as err:
         download_figshare(fake.settings(deadline_s=3, backoff_s=2, retries=5), tmp_path)
     assert "the next attempt would start after data.figshare.deadline_s = 3 s" in str(err.value)
