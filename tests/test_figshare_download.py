@@ -322,7 +322,9 @@ class _FullDisk:
 def test_disk_full_is_a_clear_error_and_leaves_no_partial_file(fake, sleeps, tmp_path, monkeypatch):
     fake.add(101, "a.bin", payload(1))
     fake.add(102, "b.bin", payload(2))
-    monkeypatch.setattr(figshare.transfer, "_open_output", lambda path: _FullDisk(path, limit=100_000))
+    monkeypatch.setattr(
+        figshare.transfer, "_open_output", lambda path: _FullDisk(path, limit=100_000)
+    )
     with pytest.raises(FigshareDownloadError) as err:
         download_figshare(fake.settings(), tmp_path)
     msg = str(err.value)

@@ -30,6 +30,7 @@ from vprun.studies.controller import (
     scan_settings,
     setting_name,
 )
+from vprun.studies.figures import make_figure
 from vprun.studies.maps import MAPS, combine_maps, map_part_dataset
 from vprun.studies.scan import combine_scan, max_drop_dataset, scan_part_dataset
 from vprun.studies.sweep import chunk_points, sweep_points
@@ -187,6 +188,12 @@ def test_scan_part_combine_choice_and_claims(base, tmp_path):
     front = pareto_front(table)
     assert (front["worst_recovery_step"] >= 0).all()
     assert str(verdict["n_settings"]) in verdict_sentences(verdict)
+    # the study figures of these files, with the settings they show (the input key "claims"
+    # and the settings keyword do not collide)
+    scan_fig = make_figure("sim_kvp_scan", stepdown_settings=studies.stepdown, kvp_scan=scan)
+    claims_fig = make_figure("sim_claims", claims_settings=studies.claims, claims=table)
+    assert f"within {studies.claims.within_steps} steps" in claims_fig.texts[0].get_text()
+    assert len(scan_fig.axes) >= 1
 
 
 def test_stability_maps_have_one_panel_per_map(base):

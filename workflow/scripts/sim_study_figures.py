@@ -20,8 +20,8 @@ with script_logging(snakemake.log[0]):
     sim = snakemake.params.sim
     fig = make_figure(
         snakemake.params.figure,
-        stepdown=StepdownSettings.from_config(sim["stepdown"]),
-        claims=ClaimsSettings.from_config(sim["claims"]) if "claims" in sim else None,
+        stepdown_settings=StepdownSettings.from_config(sim["stepdown"]),
+        claims_settings=ClaimsSettings.from_config(sim["claims"]) if "claims" in sim else None,
         **data,
     )
     save_figure(fig, [snakemake.output.png, snakemake.output.pdf])

@@ -249,16 +249,17 @@ FIGURES = {
 def make_figure(
     name: str,
     *,
-    stepdown: StepdownSettings | None = None,
-    claims: ClaimsSettings | None = None,
+    stepdown_settings: StepdownSettings | None = None,
+    claims_settings: ClaimsSettings | None = None,
     **data: xr.Dataset | pd.DataFrame,
 ):
     """Figure ``name`` (a key of :data:`FIGURES`) from the files it plots (keyword = input key).
 
-    ``sim_kvp_scan`` needs ``stepdown`` (its steps per gait), ``sim_claims`` needs ``claims``.
+    ``sim_kvp_scan`` needs ``stepdown_settings`` (its steps per gait), ``sim_claims``
+    ``claims_settings``.
     """
     if name not in FIGURES:
         raise ValueError(f"unknown study figure {name!r}; known: {sorted(FIGURES)}")
-    fig = FIGURES[name](data, stepdown=stepdown, claims=claims)
+    fig = FIGURES[name](data, stepdown=stepdown_settings, claims=claims_settings)
     fig.tight_layout()
     return fig
