@@ -135,7 +135,7 @@ class Drama2020Adapter:
         """
         import ezc3d
 
-        from vprun.io.adapters import AdapterError
+        from vprun.io.adapters.errors import AdapterError
 
         raw_dir, out_dir = Path(raw_dir), Path(out_dir)
         files = sorted(p.relative_to(raw_dir).as_posix() for p in raw_dir.rglob("*") if p.is_file())
