@@ -120,7 +120,12 @@ def test_invalid_values_are_refused_with_the_key():
 
 SRC = ROOT / "src" / "vprun"
 #: modules whose job is the config itself
-CONFIG_MODULES = {"vprun/settings.py", "vprun/config.py", "vprun/_config_guard.py"}
+CONFIG_MODULES = {
+    "vprun/settings.py",
+    "vprun/_sections.py",
+    "vprun/config.py",
+    "vprun/_config_guard.py",
+}
 #: public functions that take a mapping that is not a config section, each with the reason
 NOT_CONFIG = {
     # provenance records the parameters as given (JSON and their hash); it reads no setting

@@ -28,17 +28,38 @@ rules still pass plain values in ``params:`` (Snakemake detects a changed parame
 built-in types, so a dataclass in ``params:`` would never rerun anything); a script rebuilds
 its stage's object from them with the class's ``from_config``. Lists become tuples, so that
 every object is immutable and hashable.
+
+The classes live with their stages and are all importable from here: the model's in
+:mod:`vprun.tslip.settings`, the studies' in :mod:`vprun.studies.settings`, the experiment's,
+the synthetic generator's and the downloader's in their modules (imported on first use, so that
+a job loads only its own stage's packages); data, lab, statistics and comparison here.
 """
 
 from __future__ import annotations
 
 import importlib
 from collections.abc import Mapping
-from dataclasses import MISSING, dataclass, fields
-from types import MappingProxyType
+from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
-from vprun.studies.sweep import SweepSettings
+from vprun._sections import section_of as _section
+from vprun.studies.settings import (
+    ClaimsSettings,
+    FloquetSettings,
+    KvpScanSettings,
+    MaxDropSettings,
+    StabilityMapSettings,
+    StepdownSettings,
+    StudiesSettings,
+    SweepSettings,
+    TerrainSettings,
+)
+from vprun.tslip.settings import (
+    BaseGaitSettings,
+    ControllerScheduleSettings,
+    FallSettings,
+    ModelSettings,
+)
 
 if TYPE_CHECKING:
     from vprun.experiment.stance_analysis import AnalysisSettings
@@ -89,33 +110,6 @@ __all__ = [
     "SyntheticSettings",
     "TerrainSettings",
 ]
-
-
-def _frozen(value: Any) -> Any:
-    """Lists to tuples and dicts to read-only mappings, recursively."""
-    if isinstance(value, list | tuple):
-        return tuple(_frozen(v) for v in value)
-    if isinstance(value, Mapping):
-        return MappingProxyType({k: _frozen(v) for k, v in value.items()})
-    return value
-
-
-def _section(cls, section: Mapping[str, Any], where: str):
-    """Build the dataclass ``cls`` from the keys of ``section`` that are its fields.
-
-    Keys the class does not know are left to the stages that own them (the config schema
-    has already rejected unknown keys); a field missing from ``section`` is an error that
-    names the config key.
-    """
-    if not isinstance(section, Mapping):
-        raise TypeError(f"config {where} must be a mapping, got {type(section).__name__}")
-    required = [
-        f.name for f in fields(cls) if f.default is MISSING and f.default_factory is MISSING
-    ]
-    missing = [n for n in required if n not in section]
-    if missing:
-        raise KeyError(f"config {where} lacks {', '.join(f'{where}.{n}' for n in missing)}")
-    return cls(**{f.name: _frozen(section[f.name]) for f in fields(cls) if f.name in section})
 
 
 # --- data -----------------------------------------------------------------------------
@@ -238,241 +232,6 @@ class ComparisonSettings:
     @classmethod
     def from_config(cls, compare: Mapping[str, Any]) -> ComparisonSettings:
         return cls(dz_m=float(compare["dz_m"]))
-
-
-# --- simulation -----------------------------------------------------------------------
-
-
-@dataclass(frozen=True)
-class BaseGaitSettings:
-    """The periodic base gait (config ``simulation.base_gait``); speeds m s-1, angles degree."""
-
-    speed_m_per_s: float
-    r_vp_m: float
-    theta_vp_deg: float
-    trunk_excursion_deg: float
-    tune: str
-    leg_angle_deg: float
-
-
-@dataclass(frozen=True)
-class FallSettings:
-    """When a gait counts as a fall (config ``simulation.falls``)."""
-
-    min_com_height_m: float
-    max_trunk_angle_deg: float
-    max_stance_time_s: float
-
-
-@dataclass(frozen=True)
-class ModelSettings:
-    """The TSLIP model and how it is solved (config ``simulation.model`` and neighbours).
-
-    Attributes
-    ----------
-    mass_kg, inertia_kgm2, stiffness_n_per_m, damping_n_s_per_m2, leg_length_m, hip_to_com_m,
-    gravity_m_per_s2 : float
-        Model parameters in SI units (``simulation.model``).
-    base_gait : BaseGaitSettings
-    solver : vprun.tslip.engine.SolverSettings
-    falls : FallSettings
-    n_normalised : int
-        Samples of a normalised stance in the outputs.
-    """
-
-    mass_kg: float
-    inertia_kgm2: float
-    stiffness_n_per_m: float
-    damping_n_s_per_m2: float
-    leg_length_m: float
-    hip_to_com_m: float
-    gravity_m_per_s2: float
-    base_gait: BaseGaitSettings
-    solver: SolverSettings
-    falls: FallSettings
-    n_normalised: int
-
-    @classmethod
-    def from_config(cls, simulation: Mapping[str, Any]) -> ModelSettings:
-        model = simulation["model"]
-        names = [f.name for f in fields(cls)][:7]
-        missing = [n for n in names if n not in model]
-        if missing:
-            raise KeyError(f"config simulation.model lacks {', '.join(missing)}")
-        return cls(
-            **{n: float(model[n]) for n in names},
-            base_gait=_section(BaseGaitSettings, simulation["base_gait"], "simulation.base_gait"),
-            solver=_section(
-                __getattr__("SolverSettings"), simulation["solver"], "simulation.solver"
-            ),
-            falls=_section(FallSettings, simulation["falls"], "simulation.falls"),
-            n_normalised=int(simulation["n_normalised"]),
-        )
-
-
-@dataclass(frozen=True)
-class ControllerScheduleSettings:
-    """The apex controllers over all drops (config ``simulation.controller``).
-
-    k_vp and the reading of dtheta_C, and the leg-angle gains at -10 and -40 cm from which
-    each drop's gains are interpolated. One drop's controller is
-    :class:`vprun.tslip.control.ControllerSettings`.
-    """
-
-    k_vp: float
-    trunk_measure: str
-    speed_reference: str
-    k_xdot_at_10cm: float
-    k_xdot0_ratio_at_10cm: float
-    k_xdot_at_40cm: float
-    k_xdot0_ratio_at_40cm: float
-
-    @classmethod
-    def from_config(cls, controller: Mapping[str, Any]) -> ControllerScheduleSettings:
-        """From ``simulation.controller`` (``speed_reference`` defaults to ``fixed``)."""
-        return _section(cls, {"speed_reference": "fixed", **controller}, "simulation.controller")
-
-
-@dataclass(frozen=True)
-class StepdownSettings:
-    """Step-down runs (config ``simulation.stepdown``); drops in m, negative down.
-
-    ``dz_m`` is empty in a job that simulates one drop (its height comes from the wildcard, so
-    the list of drops is not among its parameters).
-    """
-
-    n_steps: int
-    recovery_tol: float
-    dz_m: tuple[float, ...] = ()
-
-    @classmethod
-    def from_config(cls, stepdown: Mapping[str, Any]) -> StepdownSettings:
-        return _section(cls, stepdown, "simulation.stepdown")
-
-
-@dataclass(frozen=True)
-class TerrainSettings:
-    """Terrain shapes besides the step-down (config ``simulation.terrain``).
-
-    Attributes
-    ----------
-    step_up_clearance_m : float
-        On a higher ground the leg is flattened so that the foot is this far above the new
-        ground at apex (m).
-    pothole_steps : int
-        Steps the runner spends in the pothole before the ground comes back up.
-    pothole_dz_m : float
-        Depth of the pothole (m, negative down).
-    """
-
-    step_up_clearance_m: float = 0.001
-    pothole_steps: int = 1
-    pothole_dz_m: float = -0.10
-
-    @classmethod
-    def from_config(cls, terrain: Mapping[str, Any] | None) -> TerrainSettings:
-        """From ``simulation.terrain`` (or the part of it a rule passes); absent keys default."""
-        return _section(cls, terrain or {}, "simulation.terrain")
-
-
-@dataclass(frozen=True)
-class MaxDropSettings:
-    """The largest-recoverable-drop search (config ``simulation.max_drop``); drops in m."""
-
-    lowest_m: float
-    resolution_m: float
-    n_steps: int
-
-    @classmethod
-    def from_config(cls, max_drop: Mapping[str, Any]) -> MaxDropSettings:
-        return _section(cls, max_drop, "simulation.max_drop")
-
-
-@dataclass(frozen=True)
-class ClaimsSettings:
-    """The verdict on the paper's recovery claim (config ``simulation.claims``)."""
-
-    dz_m: float
-    within_steps: int
-    max_step1_residual: float
-
-    @classmethod
-    def from_config(cls, claims: Mapping[str, Any]) -> ClaimsSettings:
-        return _section(cls, claims, "simulation.claims")
-
-
-@dataclass(frozen=True)
-class FloquetSettings:
-    """The linearised apex return map (config ``simulation.floquet``)."""
-
-    fd_step: float
-    gain_dz_m: float
-
-    @classmethod
-    def from_config(cls, floquet: Mapping[str, Any]) -> FloquetSettings:
-        return _section(cls, floquet, "simulation.floquet")
-
-
-@dataclass(frozen=True)
-class StabilityMapSettings:
-    """The stability maps (config ``simulation.stability_map``); drops and radii in m."""
-
-    dz_m: tuple[float, ...]
-    r_vp_m: tuple[float, ...]
-    k_xdot0_share: tuple[float, ...]
-    k_vp: tuple[float, ...]
-    k_xdot: tuple[float, ...]
-    kvp_kxdot_dz_m: float
-    n_steps: int
-    parts: int = 1
-
-    @classmethod
-    def from_config(cls, stability_map: Mapping[str, Any]) -> StabilityMapSettings:
-        return _section(cls, stability_map, "simulation.stability_map")
-
-
-@dataclass(frozen=True)
-class KvpScanSettings:
-    """The VP-gain scan (config ``simulation.k_vp_scan``)."""
-
-    k_vp: tuple[float, ...]
-    trunk_measures: tuple[str, ...]
-    within_steps: int
-    speed_references: tuple[str, ...] = ("fixed",)
-    k_xdot_at_10cm: tuple[float, ...] = (0.25,)
-    k_xdot0_ratio_at_10cm: tuple[float, ...] = (0.5,)
-
-    @classmethod
-    def from_config(cls, k_vp_scan: Mapping[str, Any]) -> KvpScanSettings:
-        return _section(cls, k_vp_scan, "simulation.k_vp_scan")
-
-
-@dataclass(frozen=True)
-class StudiesSettings:
-    """The studies on the model: step-downs and their terrain, the k_vp scan, the largest
-    recoverable drop, the claims' verdict, the Floquet analysis, the stability maps and the sweep."""
-
-    stepdown: StepdownSettings
-    terrain: TerrainSettings
-    k_vp_scan: KvpScanSettings
-    max_drop: MaxDropSettings
-    claims: ClaimsSettings
-    floquet: FloquetSettings
-    stability_map: StabilityMapSettings
-    sweep: SweepSettings
-
-    @classmethod
-    def from_config(cls, simulation: Mapping[str, Any]) -> StudiesSettings:
-        return cls(
-            stepdown=StepdownSettings.from_config(simulation["stepdown"]),
-            terrain=TerrainSettings.from_config(simulation.get("terrain")),
-            k_vp_scan=KvpScanSettings.from_config(simulation["k_vp_scan"]),
-            max_drop=MaxDropSettings.from_config(simulation["max_drop"]),
-            claims=ClaimsSettings.from_config(simulation["claims"]),
-            floquet=FloquetSettings.from_config(simulation["floquet"]),
-            stability_map=StabilityMapSettings.from_config(simulation["stability_map"]),
-            sweep=SweepSettings.from_config(simulation["sweep"]),
-        )
 
 
 # --- all stages -----------------------------------------------------------------------
