@@ -1,5 +1,11 @@
 """Compiled stance kernels and the fast fixed-order adaptive integrator (DOP853).
 
+Why this size (about 900 lines, over the house's ~400): it holds every numba-compiled function
+of the model -- the right-hand side, the GRF and hip-torque geometry, the event functions and
+the DOP853 integrator with its dense output and root finding -- because numba's cache is
+keyed to this one file (see below): split across modules, an edited kernel in one file would
+leave stale compiled code cached for the functions of another that inline it.
+
 The right-hand side, the GRF/hip-torque geometry and the event functions are written once in
 plain Python on scalars and marked ``register_jitable``: called from Python they are ordinary
 pure-Python functions (the reference path integrates them with ``scipy.integrate.solve_ivp``);
