@@ -4,12 +4,13 @@ Input is the :func:`vprun.io.c3d.read_trial` dataset (SI units, lab frame).
 Output holds, for each plate contact (plate 1 = step -1, plate 2 = step 0),
 the analog-rate stance samples (GRF, CoP relative to the CoM, CoM velocity)
 and the stance-normalised series that later stages and the model comparison use.
+The settings and result types are in :mod:`vprun.experiment.trial_types`, the series of one
+plate contact in :mod:`vprun.experiment.stance_series`; this module runs the whole trial.
 """
 
 from __future__ import annotations
 
 import inspect
-from dataclasses import dataclass, field
 
 import numpy as np
 import xarray as xr
@@ -17,25 +18,26 @@ from scipy.interpolate import CubicSpline
 
 from vprun import constants
 from vprun.experiment.errors import TrialUnusableError
-from vprun.experiment.kinematics import MARKER_LABELS, segment_length, trunk_angle, winter_com
+from vprun.experiment.kinematics import MARKER_LABELS, trunk_angle, winter_com
 from vprun.experiment.plausibility import (
-    GRF_SIGN_MODES,
-    PlausibilitySettings,
-    check_cop_inside_plate,
     check_grf_line_meets_foot,
-    check_grf_pivot,
     check_marker_scale,
-    check_moment_channels,
     check_plate_surface,
     check_running_stance,
     check_trial_length,
     decide_grf_sign,
     effective_cutoff,
-    grf_line_foot_distance,
     running_direction,
 )
 from vprun.experiment.signals import fill_gaps, low_pass
-from vprun.experiment.stance import Stance, check_plate_channels, stance_phase
+from vprun.experiment.stance import check_plate_channels, stance_phase
+from vprun.experiment.stance_series import (
+    FOOT_MARKERS,
+    MARKER_INDEX,
+    check_contact_order,
+    step_series,
+)
+from vprun.experiment.trial_types import PreprocessSettings, StepSeries, TrialSeries
 
 __all__ = [
     "PreprocessSettings",
@@ -52,181 +54,6 @@ __all__ = [
 GRAVITY = constants.GRAVITY_M_PER_S2  # m/s^2, docs/data-contract.md §2
 #: Plate number -> step number (docs/data-contract.md §5).
 STEPS = dict(constants.PLATE_STEP)
-
-
-@dataclass(frozen=True)
-class PreprocessSettings:
-    """Preprocessing parameters (config section ``preprocess`` plus ``analysis.n_normalised``).
-
-    Attributes
-    ----------
-    filter_order : int
-        Butterworth order of one pass (zero-lag filter has twice the order).
-    marker_cutoff_hz, force_cutoff_hz : float
-        Low-pass cut-offs (Hz).
-    stance_threshold_n : float
-        Vertical GRF threshold of stance (N).
-    max_gap_frames : int
-        Longest marker gap that is filled (point frames).
-    min_contact_s : float
-        Shortest run above threshold that counts as a contact (s).
-    saturation_run_samples : int
-        Identical consecutive extreme samples that count as saturation.
-    n_normalised : int
-        Samples of the stance-normalised series (0..100 % of stance).
-    grf_sign : {"auto", "reaction", "action"}
-        How the sign of each plate's force is decided (docs/data-contract.md §5): from the data
-        (``auto``), or forced: ``reaction`` = the file stores the reaction on the subject (real
-        exports), ``action`` = the load on the plate.
-    plausibility : PlausibilitySettings
-        Thresholds of the plausibility checks (``preprocess.plausibility``).
-    """
-
-    filter_order: int = 4
-    marker_cutoff_hz: float = 12.0
-    force_cutoff_hz: float = 300.0
-    stance_threshold_n: float = 20.0
-    max_gap_frames: int = 10
-    min_contact_s: float = 0.03
-    saturation_run_samples: int = 5
-    n_normalised: int = 101
-    grf_sign: str = "auto"
-    plausibility: PlausibilitySettings = field(default_factory=PlausibilitySettings)
-
-    def __post_init__(self):
-        if self.grf_sign not in GRF_SIGN_MODES:
-            raise ValueError(f"grf_sign must be one of {GRF_SIGN_MODES}, got {self.grf_sign!r}")
-        if self.filter_order < 1 or self.n_normalised < 3 or self.max_gap_frames < 0:
-            raise ValueError(
-                "filter_order >= 1, n_normalised >= 3 and max_gap_frames >= 0 are required"
-            )
-        if self.marker_cutoff_hz <= 0 or self.force_cutoff_hz <= 0 or self.stance_threshold_n <= 0:
-            raise ValueError("cut-offs and the stance threshold must be positive")
-
-    @classmethod
-    def from_config(cls, preprocess: dict, analysis: dict) -> PreprocessSettings:
-        keys = {f for f in cls.__dataclass_fields__ if f not in ("n_normalised", "plausibility")}
-        return cls(
-            **{k: v for k, v in preprocess.items() if k in keys},
-            plausibility=PlausibilitySettings.from_config(preprocess.get("plausibility")),
-            n_normalised=int(analysis.get("n_normalised", 101)),
-        )
-
-
-@dataclass(frozen=True)
-class StepSeries:
-    """One plate contact.
-
-    Attributes
-    ----------
-    step : int
-        -1 (plate 1) or 0 (plate 2).
-    time_s : ndarray (n,)
-        Analog sample times of the stance (s), touch-down first, take-off last.
-    grf_x_n, grf_z_n : ndarray (n,)
-        Filtered GRF on the subject (N).
-    grf_unfiltered_x_n, grf_unfiltered_z_n : ndarray (n,)
-        Unfiltered GRF on the subject (N), for the impulses.
-    cop_rel_x_m, cop_rel_z_m : ndarray (n,)
-        CoP minus CoM (m), gravity-aligned, CoM-centred frame.
-    com_vx_m_per_s, com_vz_m_per_s : ndarray (n,)
-        CoM velocity (m/s).
-    plate_surface_z_m : float
-        Plate surface height (m).
-    stance_leg : str
-        "R" or "L": side whose foot is on the plate.
-    stance_leg_length_m : float
-        Mean LMAL-GTR distance of the stance leg during stance (m).
-    normalised : dict[str, ndarray (n_normalised,)]
-        Stance-normalised series: com_height_m (above the plate surface),
-        com_vx_m_per_s, com_vz_m_per_s, trunk_angle_rad, grf_x_bw, grf_z_bw,
-        kinetic_energy_j, potential_energy_j (m g height above the plate).
-    """
-
-    step: int
-    time_s: np.ndarray
-    grf_x_n: np.ndarray
-    grf_z_n: np.ndarray
-    grf_unfiltered_x_n: np.ndarray
-    grf_unfiltered_z_n: np.ndarray
-    cop_rel_x_m: np.ndarray
-    cop_rel_z_m: np.ndarray
-    com_vx_m_per_s: np.ndarray
-    com_vz_m_per_s: np.ndarray
-    plate_surface_z_m: float
-    stance_leg: str
-    stance_leg_length_m: float
-    normalised: dict
-
-    @property
-    def touchdown_s(self) -> float:
-        return float(self.time_s[0])
-
-    @property
-    def takeoff_s(self) -> float:
-        return float(self.time_s[-1])
-
-
-@dataclass(frozen=True)
-class TrialSeries:
-    """Both contacts of one trial plus bookkeeping.
-
-    Attributes
-    ----------
-    steps : (StepSeries, StepSeries)
-        Step -1 (plate 1) and step 0 (plate 2).
-    n_gap_samples_filled, longest_gap_frames : int
-        Marker gap filling.
-    grf_sign : (int, int)
-        Factor applied to each plate's lab-frame force as the file gives it (ezc3d ``force``):
-        +1 the file stores the reaction on the subject, -1 the load on the plate.
-    mirrored : bool
-        The runner went in -X; the trial was turned 180 degrees about the vertical axis into
-        the contract frame.
-    marker_cutoff_hz, force_cutoff_hz : float
-        Cut-offs applied (lowered below Nyquist when the configured ones were not).
-    c7_height_ratio : float
-        Median C7 height above the feet / subject height (NaN when no height was given).
-    notes : tuple of str
-        Corrections made to this trial (lowered cut-offs, mirroring).
-    """
-
-    steps: tuple[StepSeries, StepSeries]
-    n_gap_samples_filled: int
-    longest_gap_frames: int
-    grf_sign: tuple[int, int] = (1, 1)
-    mirrored: bool = False
-    marker_cutoff_hz: float = float("nan")
-    force_cutoff_hz: float = float("nan")
-    c7_height_ratio: float = float("nan")
-    notes: tuple[str, ...] = ()
-
-
-_FOOT_MARKERS = ("R_LMAL", "R_TOE5", "L_LMAL", "L_TOE5")
-_IDX = {m: k for k, m in enumerate(MARKER_LABELS)}
-
-
-def _filter_segment(x: np.ndarray, *, fs: float, cutoff: float, order: int) -> np.ndarray:
-    """Low-pass a short stance segment; segments too short for the filter's padding stay raw."""
-    padlen = 3 * (2 * ((order + 1) // 2) + 1)
-    if x.shape[-1] <= padlen:
-        return x.copy()
-    return low_pass(x, sampling_rate_hz=fs, cutoff_hz=cutoff, order=order)
-
-
-def _stance_leg(markers: np.ndarray, frames: np.ndarray, cop_xz: np.ndarray) -> str:
-    """Side whose foot (midpoint LMAL-TOE5) is nearest the CoP in the sagittal plane over the stance frames.
-
-    The distance uses x and z: around mid-stance the swing foot passes the stance
-    foot in x, but it is well above the plate.
-    """
-    dist = {}
-    for side in ("R", "L"):
-        foot = 0.5 * (
-            markers[_IDX[f"{side}_LMAL"]][:, frames] + markers[_IDX[f"{side}_TOE5"]][:, frames]
-        )
-        dist[side] = float(np.mean(np.hypot(foot[0] - cop_xz[0], foot[2] - cop_xz[1])))
-    return min(dist, key=dist.get)
 
 
 def reader_kwargs(reader, settings: PreprocessSettings) -> dict:
@@ -330,120 +157,6 @@ def _free_moment_z(ds: xr.Dataset, n_plate: int, n_analog: int) -> np.ndarray:
     return fm.transpose("plate", "analog_time").values.astype(float)
 
 
-def _check_contact_order(stances: dict[int, Stance], fs: float) -> None:
-    s1, s2 = stances[1], stances[2]
-    if s2.start <= s1.stop:
-        if s2.stop < s1.start:
-            raise TrialUnusableError(
-                "contact on plate 2 starts before the contact on plate 1 ends "
-                "(plate 2 is hit first: a runner in the other direction?)",
-                check="contact_order",
-            )
-        overlap = (min(s1.stop, s2.stop) - max(s1.start, s2.start) + 1) / fs
-        raise TrialUnusableError(
-            f"double support: plates 1 and 2 are loaded together for {overlap:.2f} s (contact on plate 2 starts "
-            "before the contact on plate 1 ends): a walking trial, not running",
-            check="walking_or_treadmill",
-        )
-
-
-def _step_series(
-    *,
-    plate: int,
-    step: int,
-    stance: Stance,
-    raw: np.ndarray,
-    cop_raw: np.ndarray,
-    corners: np.ndarray | None,
-    tz: np.ndarray,
-    markers: np.ndarray,
-    t_point: np.ndarray,
-    t_analog: np.ndarray,
-    com_spline,
-    com_vel_spline,
-    gamma: np.ndarray,
-    plate_z: float,
-    force_cutoff: float,
-    fs_analog: float,
-    mass_kg: float,
-    s: PreprocessSettings,
-) -> tuple[StepSeries, np.ndarray]:
-    """One plate contact: plate checks, filtered stance samples and the stance-normalised series.
-
-    Also returns the distance (m) of the GRF line from the stance foot at every loaded sample.
-    """
-    pl = s.plausibility
-    check_moment_channels(raw, cop_raw, tz, settings=pl, plate=plate)
-    check_grf_pivot(raw, cop_raw, plate_z, settings=pl, plate=plate)
-    filtered = low_pass(
-        raw, sampling_rate_hz=fs_analog, cutoff_hz=force_cutoff, order=s.filter_order
-    )
-    win = slice(stance.start, stance.stop + 1)
-    t = t_analog[win]
-    if t[0] < t_point[0] or t[-1] > t_point[-1]:
-        raise TrialUnusableError(f"contact on plate {plate} extends beyond the marker recording")
-    cop = cop_raw[:, win]
-    if not np.all(np.isfinite(cop[[0, 2]])):
-        raise TrialUnusableError(f"CoP of plate {plate} undefined during stance")
-    if corners is not None:
-        check_cop_inside_plate(cop[:2], raw[2, win], corners[:2], settings=pl, plate=plate)
-    cop = _filter_segment(cop, fs=fs_analog, cutoff=force_cutoff, order=s.filter_order)
-    com_t = com_spline(t)
-    vel_t = com_vel_spline(t)
-    fx, fz = filtered[0, win], filtered[2, win]
-
-    frames = np.flatnonzero((t_point >= t[0]) & (t_point <= t[-1]))
-    if frames.size < 2:
-        raise TrialUnusableError(f"contact on plate {plate} shorter than two marker frames")
-    cop_frames = np.vstack(
-        [np.interp(t_point[frames], t, cop[0]), np.interp(t_point[frames], t, cop[2])]
-    )
-    leg = _stance_leg(markers, frames, cop_frames)
-    loaded = raw[2, win] > pl.cop_load_n
-    heel = np.vstack([np.interp(t, t_point, markers[_IDX[f"{leg}_LMAL"], a]) for a in (0, 2)])
-    toe = np.vstack([np.interp(t, t_point, markers[_IDX[f"{leg}_TOE5"], a]) for a in (0, 2)])
-    dist = grf_line_foot_distance(cop[[0, 2]], np.vstack([fx, fz]), heel, toe)[loaded]
-    leg_len = float(
-        np.mean(
-            segment_length(
-                markers[_IDX[f"{leg}_LMAL"]][:, frames], markers[_IDX[f"{leg}_GTR"]][:, frames]
-            )
-        )
-    )
-
-    phase_t = np.linspace(t[0], t[-1], s.n_normalised)
-    com_p = com_spline(phase_t)
-    vel_p = com_vel_spline(phase_t)
-    weight = mass_kg * GRAVITY
-    height = com_p[2] - plate_z
-    normalised = {
-        "com_height_m": height,
-        "com_vx_m_per_s": vel_p[0],
-        "com_vz_m_per_s": vel_p[2],
-        "trunk_angle_rad": np.interp(phase_t, t_point, gamma),
-        "grf_x_bw": np.interp(phase_t, t, fx) / weight,
-        "grf_z_bw": np.interp(phase_t, t, fz) / weight,
-        "kinetic_energy_j": 0.5 * mass_kg * (vel_p[0] ** 2 + vel_p[2] ** 2),
-        "potential_energy_j": weight * height,
-    }
-    return StepSeries(
-        step=step,
-        time_s=t,
-        grf_x_n=fx,
-        grf_z_n=fz,
-        grf_unfiltered_x_n=raw[0, win].copy(),
-        grf_unfiltered_z_n=raw[2, win].copy(),
-        cop_rel_x_m=cop[0] - com_t[0],
-        cop_rel_z_m=cop[2] - com_t[2],
-        com_vx_m_per_s=vel_t[0],
-        com_vz_m_per_s=vel_t[2],
-        plate_surface_z_m=plate_z,
-        stance_leg=leg,
-        stance_leg_length_m=leg_len,
-        normalised=normalised,
-    ), dist
-
-
 def preprocess_trial(
     ds: xr.Dataset,
     /,
@@ -533,7 +246,7 @@ def preprocess_trial(
             min_contact_s=s.min_contact_s,
             plate=plate,
         )
-    _check_contact_order(stances, fs_analog)
+    check_contact_order(stances, fs_analog)
 
     markers_raw = (
         ds["markers"].sel(marker=list(MARKER_LABELS)).transpose("marker", "axis", "time").values
@@ -545,8 +258,8 @@ def preprocess_trial(
     ratio = float("nan")
     if height_m is not None and np.isfinite(height_m):
         ratio = check_marker_scale(
-            markers_unf[_IDX["C7"], 2],
-            markers_unf[[_IDX[m] for m in _FOOT_MARKERS], 2],
+            markers_unf[MARKER_INDEX["C7"], 2],
+            markers_unf[[MARKER_INDEX[m] for m in FOOT_MARKERS], 2],
             height_m=float(height_m),
             settings=pl,
             marker_units=str(ds.attrs.get("marker_units", "")),
@@ -568,13 +281,13 @@ def preprocess_trial(
     com = winter_com(markers)
     com_spline = CubicSpline(t_point, com, axis=1)
     com_vel_spline = com_spline.derivative()
-    gamma = trunk_angle(markers[_IDX["L5"]], markers[_IDX["C7"]])
+    gamma = trunk_angle(markers[MARKER_INDEX["L5"]], markers[MARKER_INDEX["C7"]])
     tz_all = _free_moment_z(ds, grf.shape[0], t_analog.size)
 
     out, foot_distance = [], []
     for plate, step in STEPS.items():
         k = plate_index[plate]
-        series, dist = _step_series(
+        series, dist = step_series(
             plate=plate,
             step=step,
             stance=stances[plate],
