@@ -59,7 +59,7 @@ rule noop:
 def sweep_config() -> dict:
     """1,000 grid points: 200 drop heights x 5 VP gains, one base gait (r_vp, theta_vp, speed).
 
-    ``vprun.tslip.datasets.chunk_points`` chunks each line of drops (fixed r_vp, theta_vp, speed,
+    ``vprun.studies.sweep.chunk_points`` chunks each line of drops (fixed r_vp, theta_vp, speed,
     k_vp) on its own, so long lines of drops are what lets the chunk size set the number of jobs.
     """
     dz = np.round(np.linspace(-0.002, -0.400, 200), 3).tolist()
