@@ -31,8 +31,11 @@ G = 9.81
 def subject_ds(trials, *, n_phase=N_PHASE):
     """A preprocessed-subject dataset; ``trials`` = list of (condition, mass_kg, {var: value}).
 
-    Values are constants over stance for step 0 (step -1 gets 100 x the value, so that a wrong step
-    selection shows). Variables: height (m), vx (m/s), trunk (rad), ke (J), pe (J), gx, gz (BW).
+    The layout of ``results/exp/preprocessed/{subject}.nc``: dims ``(condition, trial, step,
+    phase)``, trials numbered 1, 2, ... within each condition, padding slots marked by
+    ``trial_present`` 0. Values are constants over stance for step 0 (step -1 gets 100 x the
+    value, so that a wrong step selection shows). Variables: height (m), vx (m/s), trunk (rad),
+    ke (J), pe (J), gx, gz (BW).
     """
     names = {
         "height": "norm_com_height_m",
@@ -43,20 +46,35 @@ def subject_ds(trials, *, n_phase=N_PHASE):
         "gx": "norm_grf_x_bw",
         "gz": "norm_grf_z_bw",
     }
-    n = len(trials)
+    conditions = list(dict.fromkeys(t[0] for t in trials))
+    slots = []
+    for cond, _, _ in trials:
+        slots.append((conditions.index(cond), sum(s[0] == conditions.index(cond) for s in slots)))
+    n_trial = max((t for _, t in slots), default=-1) + 1
+    shape = (len(conditions), n_trial)
+    present = np.zeros(shape, dtype=np.int8)
+    mass = np.full(shape, np.nan)
     data = {}
     for short, long_name in names.items():
-        arr = np.zeros((n, 2, n_phase))
-        for i, (_, _, vals) in enumerate(trials):
+        arr = np.full((*shape, 2, n_phase), np.nan)
+        for (c, t), (_, _, vals) in zip(slots, trials, strict=True):
             v = vals.get(short, 0.0)
-            arr[i, 0] = 100.0 * v
-            arr[i, 1] = v
-        data[long_name] = (("trial", "step", "phase"), arr, {"units": "1"})
-    data["condition"] = ("trial", np.array([t[0] for t in trials], dtype=str))
-    data["mass_kg"] = ("trial", np.array([t[1] for t in trials], dtype=float), {"units": "kg"})
+            arr[c, t, 0] = 100.0 * v
+            arr[c, t, 1] = v
+        data[long_name] = (("condition", "trial", "step", "phase"), arr, {"units": "1"})
+    for (c, t), (_, m, _) in zip(slots, trials, strict=True):
+        present[c, t] = 1
+        mass[c, t] = m
+    data["trial_present"] = (("condition", "trial"), present, {"units": "1"})
+    data["mass_kg"] = (("condition", "trial"), mass, {"units": "kg"})
     return xr.Dataset(
         data,
-        coords={"trial": np.arange(n), "step": [-1, 0], "phase": np.linspace(0.0, 100.0, n_phase)},
+        coords={
+            "condition": conditions,
+            "trial": np.arange(1, n_trial + 1),
+            "step": [-1, 0],
+            "phase": np.linspace(0.0, 100.0, n_phase),
+        },
     )
 
 
@@ -94,11 +112,24 @@ def test_trial_curves_convert_units_and_take_step_0():
         ]
     )
     out = experiment_trial_curves(ds, step=0)
-    assert out["com_height_m"].values == pytest.approx(np.full((1, N_PHASE), 1.02))
-    assert out["trunk_angle_deg"].values == pytest.approx(np.full((1, N_PHASE), 30.0))
-    assert out["kinetic_energy_j_per_kg"].values == pytest.approx(np.full((1, N_PHASE), 12.5))
-    assert out["potential_energy_j_per_kg"].values == pytest.approx(np.full((1, N_PHASE), G * 1.02))
+    one = (1, 1, N_PHASE)
+    assert out["com_height_m"].values == pytest.approx(np.full(one, 1.02))
+    assert out["trunk_angle_deg"].values == pytest.approx(np.full(one, 30.0))
+    assert out["kinetic_energy_j_per_kg"].values == pytest.approx(np.full(one, 12.5))
+    assert out["potential_energy_j_per_kg"].values == pytest.approx(np.full(one, G * 1.02))
     assert out["kinetic_energy_j_per_kg"].attrs["units"] == "J kg-1"
+
+
+def test_trial_curves_leave_padding_slots_nan():
+    # V0 has trials 1 and 2, V10 only trial 1: V10 trial 2 is padding (no mass, no curve)
+    ds = subject_ds([("V0", 70.0, {"vx": 5.0}), ("V0", 70.0, {"vx": 6.0}), ("V10", 80.0, {})])
+    out = experiment_trial_curves(ds, step=0)
+    assert out["trial_present"].values.tolist() == [[1, 1], [1, 0]]
+    assert out["com_vx_m_per_s"].sel(condition="V0", trial=2).values == pytest.approx(
+        np.full(N_PHASE, 6.0)
+    )
+    assert np.isnan(out["kinetic_energy_j_per_kg"].sel(condition="V10", trial=2).values).all()
+    assert subject_curves(ds, conditions=["V0", "V10"])["n_trials"].values.tolist() == [2, 1]
 
 
 def test_subject_mean_and_median_over_trials():

@@ -255,7 +255,8 @@ def test_a_runner_in_minus_x_is_mirrored_and_recorded(tmp_path):
     )
     write_netcdf(ds_subject, tmp_path / "S01.nc")
     stored = open_preprocessed(tmp_path / "S01.nc")
-    assert stored["mirrored"].values.tolist() == [1, 0] and stored.attrs["mirrored_trials"] == 1
+    assert stored["mirrored"].sel(condition="V0").values.tolist() == [1, 0]
+    assert stored.attrs["mirrored_trials"] == 1
     stances, _, _ = analyse_subject(stored, settings=AnalysisSettings())
     assert stances.groupby("trial")["mirrored"].first().to_dict() == {1: 1, 2: 0}
 
@@ -335,7 +336,7 @@ def test_cutoff_above_nyquist_is_lowered_and_recorded_or_excludes(tmp_path):
     out, excluded = preprocess_subject(
         _rows(["slow.c3d"]), settings=PreprocessSettings(), reader=lambda p, **kw: ds
     )
-    assert excluded.empty and out["force_cutoff_hz"].values.tolist() == [200.0]
+    assert excluded.empty and out["force_cutoff_hz"].sel(condition="V0").values.tolist() == [200.0]
     assert (
         out.attrs["cutoff_changes"]
         == "force cut-off lowered from 300 Hz to 200 Hz (0.8 x Nyquist of 500 Hz)"
@@ -459,7 +460,7 @@ def test_both_conventions_give_the_same_trial_and_the_sign_is_recorded(tmp_path)
     out, _ = preprocess_subject(_rows([action, reaction]), settings=SETTINGS)
     write_netcdf(out, tmp_path / "S01.nc")
     with xr.open_dataset(tmp_path / "S01.nc") as back:
-        assert back["grf_sign"].values.tolist() == [[-1, -1], [1, 1]]
+        assert back["grf_sign"].sel(condition="V0").values.tolist() == [[-1, -1], [1, 1]]
         assert (
             back.attrs["grf_sign_applied"] == "+1 on 2 plate contact(s), -1 on 2 plate contact(s)"
         )
@@ -508,7 +509,7 @@ def test_any_error_in_one_trial_is_an_exclusion_naming_file_and_type():
     out, excluded = preprocess_subject(
         _rows(["broken.c3d", "odd.c3d", "good.c3d"]), settings=SETTINGS, reader=reader
     )
-    assert out.sizes["trial"] == 1
+    assert out["n_trials"].sel(condition="V0") == 1
     reasons = excluded.set_index("file")["reason"]
     assert (
         reasons["broken.c3d"]
@@ -553,7 +554,8 @@ def test_every_trial_excluded_fails_loudly_with_the_reasons():
     assert exclusion_summary(excluded.iloc[:0]).empty
 
 
-def test_conditions_and_steps_are_selectable(tmp_path):
+def test_conditions_and_steps_are_selectable_with_plain_xarray(tmp_path):
+    # V0 trial 1, V10 trials 2 and 3: V10 has no trial 1 and V0 none of 2 and 3 (padding)
     rows = _rows(["a", "b", "c"], conditions=["V0", "V10", "V10"])
     sets = {
         "a": make_trial(vp=VP),
@@ -562,7 +564,30 @@ def test_conditions_and_steps_are_selectable(tmp_path):
     }
     out, _ = preprocess_subject(rows, settings=SETTINGS, reader=lambda p, **kw: sets[p])
     write_netcdf(out, tmp_path / "S01.nc")
-    ds = open_preprocessed(tmp_path / "S01.nc")
-    v10 = ds.sel(condition="V10", step=0)
-    assert v10.sizes["trial"] == 2 and v10["plate_surface_z_m"].values.tolist() == [-0.1, -0.1]
-    assert int(ds.sel(condition="V0")["trial_number"]) == 1
+    with xr.open_dataset(tmp_path / "S01.nc") as ds:
+        v10 = ds.sel(condition="V10", step=0)
+        assert v10.sizes["trial"] == 3 and v10["trial"].values.tolist() == [1, 2, 3]
+        assert v10["trial_present"].values.tolist() == [0, 1, 1]
+        z = v10["plate_surface_z_m"].values
+        assert np.isnan(z[0]) and z[1:].tolist() == [-0.1, -0.1]
+        one = ds.sel(condition="V0", trial=1, step=-1)
+        assert str(one["source_file"].values) == "a" and float(one["plate_surface_z_m"]) == 0.0
+        assert ds["n_trials"].sel(condition=["V0", "V10", "C0", "C10"]).values.tolist() == [
+            1,
+            2,
+            0,
+            0,
+        ]
+        assert str(ds.sel(condition="V10", trial=3)["source_file"].values) == "c"
+        # no coordinate carries a fill value (CF), and padding strings are empty
+        assert all("_FillValue" not in ds[c].encoding for c in ds.coords)
+        assert str(ds.sel(condition="C0", trial=1)["source_file"].values) == ""
+    # the analysis reads the same file back, padding left out
+    stances, _, _ = analyse_subject(
+        open_preprocessed(tmp_path / "S01.nc"), settings=AnalysisSettings()
+    )
+    assert stances[["condition", "trial"]].drop_duplicates().values.tolist() == [
+        ["V0", 1],
+        ["V10", 2],
+        ["V10", 3],
+    ]

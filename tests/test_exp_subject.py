@@ -98,22 +98,22 @@ def test_exclusions_are_recorded_with_reasons(processed):
 
 def test_netcdf_has_trials_units_and_round_trips(processed):
     ds, back, _ = processed
-    assert back.sizes["trial"] == 8 and back.sizes["phase"] == 101
-    assert list(back["condition"].values) == ["V0", "V0", "V10", "V10", "C0", "C0", "C10", "C10"]
+    sizes = dict(back.sizes)
+    assert sizes.pop("sample") > 0
+    assert sizes == {"condition": 4, "trial": 2, "step": 2, "phase": 101}
+    assert list(back["condition"].values) == ["V0", "V10", "C0", "C10"]
+    assert list(back["trial"].values) == [1, 2] and back["n_trials"].values.tolist() == [2] * 4
+    assert (back["trial_present"].values == 1).all()
     for name, var in back.data_vars.items():
         assert "long_name" in var.attrs, name
         if var.dtype.kind in "fiu":
             assert "units" in var.attrs, name
     np.testing.assert_array_equal(back["raw_grf_z_n"].values, ds["raw_grf_z_n"].values)
     assert back["plate_surface_z_m"].sel(step=0).values.tolist() == [
-        0.0,
-        0.0,
-        -0.1,
-        -0.1,
-        -0.1,
-        -0.1,
-        -0.1,
-        -0.1,
+        [0.0, 0.0],
+        [-0.1, -0.1],
+        [-0.1, -0.1],
+        [-0.1, -0.1],
     ]
     # the factory writes the load on the plate (action): the sign applied is -1 on every plate
     assert back["grf_sign"].dtype == np.int8 and (back["grf_sign"].values == -1).all()
@@ -155,6 +155,8 @@ def test_subject_without_usable_trials_gives_an_empty_dataset(subject_files, tmp
     rows = subject_files[subject_files["trial"] >= 3]
     ds, excluded = preprocess_subject(rows, settings=PreprocessSettings())
     assert ds.sizes["trial"] == 0 and len(excluded) == 5
+    assert list(ds["condition"].values) == ["V0", "V10", "C0", "C10"]
+    assert ds["n_trials"].values.tolist() == [0, 0, 0, 0]
     write_netcdf(ds, tmp_path / "empty.nc")
     with xr.open_dataset(tmp_path / "empty.nc") as back:
         stances, vp, gait = analyse_subject(back.load(), settings=AnalysisSettings())
@@ -189,12 +191,7 @@ def test_figures_render(processed, tmp_path):
     row = representative_trial(stances, condition="V0", step=0)
     spreads = stances[(stances.condition == "V0") & (stances.step == 0)]["vp_spread_90_m"]
     assert abs(row["vp_spread_90_m"] - spreads.median()) == (spreads - spreads.median()).abs().min()
-    idx = int(
-        np.flatnonzero(
-            (back["condition"].values == "V0") & (back["trial_number"].values == row["trial"])
-        )[0]
-    )
-    fig = plot_grf_vectors([("V0", back, idx, row)], settings=AnalysisSettings())
+    fig = plot_grf_vectors([("V0", back, int(row["trial"]), row)], settings=AnalysisSettings())
     save_figure(fig, [tmp_path / "v.png", tmp_path / "v.pdf"])
     save_figure(plot_vp_by_condition(vp, conditions=["V0", "V10", "C10"]), [tmp_path / "b.png"])
     curves, phase = mean_grf_curves([back], conditions=["V0", "V10", "C10"])

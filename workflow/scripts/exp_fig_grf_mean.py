@@ -11,7 +11,7 @@ with script_logging(snakemake.log[0]):
     datasets = []
     for path in snakemake.input.nc:
         with xr.open_dataset(path) as ds:
-            datasets.append(ds[["condition", "norm_grf_x_bw", "norm_grf_z_bw"]].load())
+            datasets.append(ds[["trial_present", "norm_grf_x_bw", "norm_grf_z_bw"]].load())
     curves, phase = mean_grf_curves(datasets, conditions=list(snakemake.params.conditions), step=0)
     fig = plot_mean_grf(curves, phase, conditions=list(snakemake.params.conditions))
     mark_synthetic(fig, snakemake.params.get("data_source"))

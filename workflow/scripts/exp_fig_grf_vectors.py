@@ -3,7 +3,6 @@
 import logging
 from pathlib import Path
 
-import numpy as np
 import pandas as pd
 import xarray as xr
 
@@ -27,10 +26,7 @@ with script_logging(snakemake.log[0]):
             continue
         with xr.open_dataset(nc_by_subject[row["subject"]]) as ds:
             ds = ds.load()
-        match = np.flatnonzero(
-            (ds["condition"].values == cond) & (ds["trial_number"].values == int(row["trial"]))
-        )
-        examples.append((cond, ds, int(match[0]), row))
+        examples.append((cond, ds, int(row["trial"]), row))
     fig = plot_grf_vectors(
         examples, settings=AnalysisSettings.from_config(snakemake.params.analysis)
     )

@@ -44,7 +44,7 @@ with script_logging(snakemake.log[0]):
     log.info(
         "%s: %d trials used, %d excluded",
         snakemake.wildcards.subject,
-        ds.sizes["trial"],
+        int(ds["n_trials"].sum()),
         len(excluded),
     )
     for r in excluded.itertuples():

@@ -68,7 +68,7 @@ CURVE_VARIABLES: dict[str, tuple[str, str]] = {
 }
 
 _EXP_REQUIRED = (
-    "condition",
+    "trial_present",
     "mass_kg",
     "norm_com_height_m",
     "norm_com_vx_m_per_s",
@@ -112,17 +112,17 @@ def experiment_trial_curves(ds: xr.Dataset, /, *, step: int = EXPERIMENT_STEP) -
     Parameters
     ----------
     ds : xarray.Dataset
-        A preprocessed subject (``results/exp/preprocessed/{subject}.nc``): dims ``trial``,
-        ``step``, ``phase`` (percent of stance); ``norm_*`` stance-normalised series in SI
-        units, ``mass_kg`` and ``condition`` per trial.
+        A preprocessed subject (``results/exp/preprocessed/{subject}.nc``): dims ``condition``,
+        ``trial``, ``step``, ``phase`` (percent of stance); ``norm_*`` stance-normalised series
+        in SI units, ``mass_kg`` and ``trial_present`` per (condition, trial).
     step : int
         -1 (plate 1) or 0 (plate 2).
 
     Returns
     -------
     xarray.Dataset
-        Dims ``(trial, phase)``, the variables of :data:`CURVE_VARIABLES`, and ``condition``
-        per trial.
+        Dims ``(condition, trial, phase)``, the variables of :data:`CURVE_VARIABLES` (NaN in
+        padding slots), and ``trial_present`` per (condition, trial).
     """
     _check_variables(ds, _EXP_REQUIRED, "the preprocessed subject dataset")
     if step not in ds["step"].values:
@@ -130,10 +130,11 @@ def experiment_trial_curves(ds: xr.Dataset, /, *, step: int = EXPERIMENT_STEP) -
             f"step {step} is not in the subject dataset (steps {list(ds['step'].values)})"
         )
     d = ds.sel(step=step)
+    present = d["trial_present"].values.astype(bool)
     mass = d["mass_kg"].values.astype(float)
-    if np.any(~(mass > 0)):
+    if np.any(~(mass[present] > 0)):
         raise ValueError("mass_kg must be positive for every trial")
-    m = mass[:, None]
+    m = np.where(present, mass, np.nan)[:, :, None]
     data = {
         "com_height_m": d["norm_com_height_m"].values.astype(float),
         "com_vx_m_per_s": d["norm_com_vx_m_per_s"].values.astype(float),
@@ -143,15 +144,18 @@ def experiment_trial_curves(ds: xr.Dataset, /, *, step: int = EXPERIMENT_STEP) -
         "grf_x_bw": d["norm_grf_x_bw"].values.astype(float),
         "grf_z_bw": d["norm_grf_z_bw"].values.astype(float),
     }
+    data = {k: np.where(present[:, :, None], v, np.nan) for k, v in data.items()}
     out = _attach(
-        data, ("trial", "phase"), {"trial": d["trial"].values, "phase": d["phase"].values}
+        data,
+        ("condition", "trial", "phase"),
+        {
+            "condition": d["condition"].values,
+            "trial": d["trial"].values,
+            "phase": d["phase"].values,
+        },
     )
     out["phase"].attrs.update(units="percent", long_name="percent of stance")
-    out["condition"] = (
-        "trial",
-        d["condition"].values.astype(str),
-        {"long_name": "ground condition"},
-    )
+    out["trial_present"] = d["trial_present"]
     return out
 
 
@@ -202,16 +206,20 @@ def subject_curves(
     if not conditions:
         raise ValueError("conditions must not be empty")
     trials = experiment_trial_curves(ds, step=step)
-    cond = trials["condition"].values
+    index = trials.indexes["condition"]
+    present = trials["trial_present"].values.astype(bool)
     n_phase = trials.sizes["phase"]
     data = {k: np.full((len(conditions), n_phase), np.nan) for k in CURVE_VARIABLES}
     n_trials = np.zeros(len(conditions), dtype=np.int64)
     for i, c in enumerate(conditions):
-        sel = cond == c
+        if c not in index:
+            continue
+        sel = present[index.get_loc(c)]
         n_trials[i] = int(sel.sum())
         if n_trials[i]:
             for k in CURVE_VARIABLES:
-                data[k][i] = _finite_stat(trials[k].values[sel], statistic=statistic)
+                rows = trials[k].values[index.get_loc(c)][sel]
+                data[k][i] = _finite_stat(rows, statistic=statistic)
     out = _attach(
         data, ("condition", "phase"), {"condition": list(conditions), "phase": trials["phase"]}
     )
@@ -380,7 +388,7 @@ def comparison_curves(
     ``(step, model_phase)``; see :func:`across_subjects` and :func:`model_curves`.
     Subjects without any trial are skipped.
     """
-    used = [d for d in subject_datasets if d.sizes.get("trial", 0) > 0]
+    used = [d for d in subject_datasets if int(d["trial_present"].sum()) > 0]
     if not used:
         raise ValueError("no subject has any usable trial")
     per_subject = [

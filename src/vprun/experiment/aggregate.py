@@ -70,15 +70,18 @@ def mean_grf_curves(datasets: Sequence[xr.Dataset], /, *, conditions: Sequence[s
     phase = None
     curves: dict[str, list] = {c: [] for c in conditions}
     for ds in datasets:
-        if ds.sizes.get("trial", 0) == 0:
+        if int(ds["trial_present"].sum()) == 0:
             continue
         phase = ds["phase"].values
         for c in conditions:
-            sel = ds["condition"].values == c
+            if c not in ds.indexes["condition"]:
+                continue
+            sel = ds["trial_present"].sel(condition=c).values.astype(bool)
             if not sel.any():
                 continue
-            gx = ds["norm_grf_x_bw"].sel(step=step).values[sel].mean(axis=0)
-            gz = ds["norm_grf_z_bw"].sel(step=step).values[sel].mean(axis=0)
+            at = {"condition": c, "step": step}
+            gx = ds["norm_grf_x_bw"].sel(at).values[sel].mean(axis=0)
+            gz = ds["norm_grf_z_bw"].sel(at).values[sel].mean(axis=0)
             curves[c].append(np.vstack([gx, gz]))
     if phase is None:
         raise ValueError("no subject has any usable trial")

@@ -70,7 +70,7 @@ def plot_grf_vectors(
 
     Parameters
     ----------
-    examples : sequence of (condition, subject dataset, trial index, stance row)
+    examples : sequence of (condition, subject dataset, trial number, stance row)
         A condition without a usable trial has ``None`` for the other three: its panel says "no trials".
     settings : AnalysisSettings
         ``drop_fraction`` marks the dashed first part of stance.
@@ -82,14 +82,15 @@ def plot_grf_vectors(
     fig, axes = plt.subplots(
         1, len(examples), figsize=(4.2 * len(examples), 5.0), sharey=True, squeeze=False
     )
-    for ax, (cond, ds, index, row) in zip(axes[0], examples, strict=True):
+    for ax, (cond, ds, trial, row) in zip(axes[0], examples, strict=True):
         if ds is None:
             ax.set_title(f"{cond}, step 0")
             _no_trials(ax, f"no trials with a VP\nfor {cond}")
             ax.set_xlabel("x relative to CoM [cm]")
             continue
-        st = next(s for s in steps_from_dataset(ds, index) if s.step == int(row["step"]))
-        weight = float(ds["mass_kg"].values[index]) * GRAVITY_M_PER_S2
+        steps = steps_from_dataset(ds, condition=cond, trial=int(trial))
+        st = next(s for s in steps if s.step == int(row["step"]))
+        weight = float(ds["mass_kg"].sel(condition=cond, trial=int(trial))) * GRAVITY_M_PER_S2
         keep = dataset_window(st, dropped=settings.drop_fraction)
         # black at touch-down to the condition colour at take-off, as in the paper
         cmap = LinearSegmentedColormap.from_list(

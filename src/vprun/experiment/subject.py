@@ -1,7 +1,7 @@
 """Per-subject stages: preprocessing of all trials into one dataset, and the per-stance analysis.
 
 ``preprocess_subject`` turns the trial-sheet rows of one subject into an
-``xarray.Dataset`` with a ``trial`` dimension (written to
+``xarray.Dataset`` with ``condition`` and ``trial`` dimensions (written to
 ``results/exp/preprocessed/{subject}.nc``) plus a table of excluded trials.
 ``analyse_subject`` reads that dataset back and returns the trial-level
 per-stance table, the per-condition VP/R^2 table and per-condition medians.
@@ -46,7 +46,7 @@ __all__ = [
     "steps_from_dataset",
     "TRIAL_RECORD_COLUMNS",
     "open_preprocessed",
-    "index_conditions",
+    "present_trials",
 ]
 
 log = logging.getLogger("vprun")
@@ -207,97 +207,164 @@ def _condition_key(col: pd.Series) -> pd.Series:
 
 
 def subject_dataset(kept, /, *, subject: str, settings: PreprocessSettings) -> xr.Dataset:
-    """Pack preprocessed trials into one dataset with dimensions trial, step, phase, sample."""
-    n_trial = len(kept)
+    """Pack preprocessed trials into one dataset with dimensions condition, trial, step, phase, sample.
+
+    ``condition`` (the four contract conditions in table order, then any other condition of the
+    trials) and ``trial`` (the trial numbers of ``trials.csv``, the union over conditions) are
+    dimension coordinates, so that ``xarray.open_dataset(path).sel(condition="V10", trial=2,
+    step=0)`` selects one stance with plain xarray. A (condition, trial) slot without a
+    preprocessed trial is padding: ``trial_present`` is 0 there, floats are NaN, integers 0 and
+    strings empty; ``n_trials`` counts the trials of each condition.
+
+    Parameters
+    ----------
+    kept : sequence of (dict, TrialSeries)
+        Per trial its sheet record (``condition``, ``trial``, ``file``, ``mass_kg``,
+        ``leg_length_m``) and its preprocessed series.
+    subject : str
+    settings : PreprocessSettings
+        ``n_normalised`` sets the ``phase`` grid.
+
+    Raises
+    ------
+    ValueError
+        If two trials share a condition and a trial number.
+    """
+    found = {str(m["condition"]) for m, _ in kept}
+    conditions = [*CONDITION_ORDER, *sorted(found - set(CONDITION_ORDER))]
+    trials = sorted({int(m["trial"]) for m, _ in kept})
+    slots: dict[tuple[str, int], tuple[int, int]] = {}
+    for m, _ in kept:
+        key = (str(m["condition"]), int(m["trial"]))
+        if key in slots:
+            raise ValueError(f"subject {subject}: two trials are {key[0]} trial {key[1]}")
+        slots[key] = (conditions.index(key[0]), trials.index(key[1]))
+    n_cond, n_trial = len(conditions), len(trials)
     n_phase = settings.n_normalised
     n_sample = max([s.time_s.size for _, tr in kept for s in tr.steps], default=1)
     steps = list(STEPS.values())
+    per_trial = (n_cond, n_trial)
+    per_step = (n_cond, n_trial, len(steps))
 
-    def full(shape, fill=np.nan, dtype=float):
-        return np.full(shape, fill, dtype=dtype)
-
-    norm = {k: full((n_trial, 2, n_phase)) for k in _NORMALISED_META}
-    raw = {k: full((n_trial, 2, n_sample)) for k in _RAW_META}
-    n_samples = np.zeros((n_trial, 2), dtype=np.int32)
-    plate_z = full((n_trial, 2))
-    leg_len = full((n_trial, 2))
-    leg_side = np.full((n_trial, 2), "", dtype=object)
-    for i, (_, tr) in enumerate(kept):
+    norm = {k: np.full((*per_step, n_phase), np.nan) for k in _NORMALISED_META}
+    raw = {k: np.full((*per_step, n_sample), np.nan) for k in _RAW_META}
+    n_samples = np.zeros(per_step, dtype=np.int32)
+    plate_z = np.full(per_step, np.nan)
+    leg_len = np.full(per_step, np.nan)
+    leg_side = np.full(per_step, "", dtype=object)
+    grf_sign = np.zeros(per_step, dtype=np.int8)
+    present = np.zeros(per_trial, dtype=np.int8)
+    source_file = np.full(per_trial, "", dtype=object)
+    notes = np.full(per_trial, "", dtype=object)
+    mass = np.full(per_trial, np.nan)
+    leg_static = np.full(per_trial, np.nan)
+    gaps = np.zeros(per_trial, dtype=np.int32)
+    mirrored = np.zeros(per_trial, dtype=np.int8)
+    marker_cut = np.full(per_trial, np.nan)
+    force_cut = np.full(per_trial, np.nan)
+    c7_ratio = np.full(per_trial, np.nan)
+    for m, tr in kept:
+        i, t = slots[(str(m["condition"]), int(m["trial"]))]
+        present[i, t] = 1
+        source_file[i, t] = str(m["file"])
+        notes[i, t] = "; ".join(tr.notes)
+        mass[i, t] = m["mass_kg"]
+        leg_static[i, t] = m["leg_length_m"]
+        gaps[i, t] = tr.n_gap_samples_filled
+        mirrored[i, t] = tr.mirrored
+        marker_cut[i, t] = tr.marker_cutoff_hz
+        force_cut[i, t] = tr.force_cutoff_hz
+        c7_ratio[i, t] = tr.c7_height_ratio
+        grf_sign[i, t] = np.asarray(tr.grf_sign, dtype=np.int8).reshape(len(steps))
         for j, st in enumerate(tr.steps):
             n = st.time_s.size
-            n_samples[i, j] = n
+            n_samples[i, t, j] = n
             for k in _RAW_META:
-                raw[k][i, j, :n] = getattr(st, k)
+                raw[k][i, t, j, :n] = getattr(st, k)
             for k in _NORMALISED_META:
-                norm[k][i, j] = st.normalised[k]
-            plate_z[i, j] = st.plate_surface_z_m
-            leg_len[i, j] = st.stance_leg_length_m
-            leg_side[i, j] = st.stance_leg
-    dims3n = ("trial", "step", "phase")
-    dims3r = ("trial", "step", "sample")
+                norm[k][i, t, j] = st.normalised[k]
+            plate_z[i, t, j] = st.plate_surface_z_m
+            leg_len[i, t, j] = st.stance_leg_length_m
+            leg_side[i, t, j] = st.stance_leg
+    dims_trial = ("condition", "trial")
+    dims_step = (*dims_trial, "step")
     data = {
-        f"norm_{k}": (dims3n, v, {"units": u, "long_name": ln})
+        f"norm_{k}": ((*dims_step, "phase"), norm[k], {"units": u, "long_name": ln})
         for k, (u, ln) in _NORMALISED_META.items()
-        for v in [norm[k]]
     }
     data |= {
-        f"raw_{k}": (dims3r, v, {"units": u, "long_name": ln})
+        f"raw_{k}": ((*dims_step, "sample"), raw[k], {"units": u, "long_name": ln})
         for k, (u, ln) in _RAW_META.items()
-        for v in [raw[k]]
     }
     data |= {
+        "trial_present": (
+            dims_trial,
+            present,
+            {
+                "units": "1",
+                "long_name": "whether a preprocessed trial fills the (condition, trial) slot",
+                "flag_values": np.array([0, 1], dtype=np.int8),
+                "flag_meanings": "padding preprocessed_trial",
+            },
+        ),
+        "n_trials": (
+            ("condition",),
+            present.sum(axis=1).astype(np.int32),
+            {"units": "1", "long_name": "preprocessed trials of the condition"},
+        ),
         "n_samples": (
-            ("trial", "step"),
+            dims_step,
             n_samples,
-            {"units": "1", "long_name": "analog samples in stance"},
+            {"units": "1", "long_name": "analog samples in stance (0 for padding)"},
         ),
         "plate_surface_z_m": (
-            ("trial", "step"),
+            dims_step,
             plate_z,
             {"units": "m", "long_name": "plate surface height"},
         ),
         "stance_leg_length_m": (
-            ("trial", "step"),
+            dims_step,
             leg_len,
             {"units": "m", "long_name": "mean LMAL-GTR distance of the stance leg"},
         ),
         "stance_leg": (
-            ("trial", "step"),
+            dims_step,
             leg_side.astype(str),
-            {"long_name": "side of the stance leg (R/L)"},
+            {"long_name": "side of the stance leg (R/L; empty for padding)"},
         ),
         "source_file": (
-            ("trial",),
-            np.array([str(m["file"]) for m, _ in kept], dtype=str),
-            {"long_name": "C3D file"},
+            dims_trial,
+            source_file.astype(str),
+            {"long_name": "C3D file (empty for padding)"},
         ),
         "mass_kg": (
-            ("trial",),
-            np.array([m["mass_kg"] for m, _ in kept], dtype=float),
+            dims_trial,
+            mass,
             {"units": "kg", "long_name": "body mass (subjects.csv)"},
         ),
         "leg_length_m": (
-            ("trial",),
-            np.array([m["leg_length_m"] for m, _ in kept], dtype=float),
+            dims_trial,
+            leg_static,
             {"units": "m", "long_name": "static leg length (subjects.csv)"},
         ),
         "gap_samples_filled": (
-            ("trial",),
-            np.array([tr.n_gap_samples_filled for _, tr in kept], dtype=np.int32),
+            dims_trial,
+            gaps,
             {"units": "1", "long_name": "marker coordinate samples filled by interpolation"},
         ),
         "grf_sign": (
-            ("trial", "step"),
-            np.array([tr.grf_sign for _, tr in kept], dtype=np.int8).reshape(n_trial, 2),
+            dims_step,
+            grf_sign,
             {
                 "units": "1",
                 "long_name": "sign applied to the lab-frame force of the step's plate as the file "
-                "stores it: +1 reaction on the subject, -1 load on the plate (preprocess.grf_sign)",
+                "stores it: +1 reaction on the subject, -1 load on the plate (preprocess.grf_sign); "
+                "0 for padding",
             },
         ),
         "mirrored": (
-            ("trial",),
-            np.array([tr.mirrored for _, tr in kept], dtype=np.int8),
+            dims_trial,
+            mirrored,
             {
                 "units": "1",
                 "long_name": "1 if the runner went in -X and the trial was turned 180 degrees "
@@ -305,43 +372,36 @@ def subject_dataset(kept, /, *, subject: str, settings: PreprocessSettings) -> x
             },
         ),
         "marker_cutoff_hz": (
-            ("trial",),
-            np.array([tr.marker_cutoff_hz for _, tr in kept], dtype=float),
+            dims_trial,
+            marker_cut,
             {"units": "Hz", "long_name": "marker low-pass cut-off applied"},
         ),
         "force_cutoff_hz": (
-            ("trial",),
-            np.array([tr.force_cutoff_hz for _, tr in kept], dtype=float),
+            dims_trial,
+            force_cut,
             {"units": "Hz", "long_name": "force and CoP low-pass cut-off applied"},
         ),
         "c7_height_ratio": (
-            ("trial",),
-            np.array([tr.c7_height_ratio for _, tr in kept], dtype=float),
+            dims_trial,
+            c7_ratio,
             {"units": "1", "long_name": "median C7 height above the feet / subject height"},
         ),
         "preprocess_notes": (
-            ("trial",),
-            np.array(["; ".join(tr.notes) for _, tr in kept], dtype=str),
+            dims_trial,
+            notes.astype(str),
             {"long_name": "corrections made while preprocessing the trial"},
         ),
     }
     coords = {
-        # condition and trial number are coordinates along trial; vprun.experiment.open_preprocessed
-        # indexes condition so that .sel(condition="V10") selects that condition's trials.
         "condition": (
-            ("trial",),
-            np.array([m["condition"] for m, _ in kept], dtype=str),
+            "condition",
+            np.array(conditions, dtype=str),
             {"long_name": "ground condition"},
-        ),
-        "trial_number": (
-            ("trial",),
-            np.array([int(m["trial"]) for m, _ in kept], dtype=np.int32),
-            {"units": "1", "long_name": "trial number within the condition"},
         ),
         "trial": (
             "trial",
-            np.arange(n_trial, dtype=np.int32),
-            {"units": "1", "long_name": "trial index"},
+            np.array(trials, dtype=np.int32),
+            {"units": "1", "long_name": "trial number within the condition (trials.csv)"},
         ),
         "step": (
             "step",
@@ -384,40 +444,56 @@ def subject_dataset(kept, /, *, subject: str, settings: PreprocessSettings) -> x
     return xr.Dataset(data, coords=coords, attrs=attrs)
 
 
-def index_conditions(ds: xr.Dataset, /) -> xr.Dataset:
-    """Index the ``condition`` coordinate (along ``trial``) so that ``ds.sel(condition="V10")`` selects its trials.
+def present_trials(ds: xr.Dataset, /) -> list[tuple[str, int]]:
+    """``(condition, trial number)`` of every preprocessed trial of a subject dataset.
 
-    NetCDF stores only dimension indexes; after :func:`xarray.open_dataset` a subject file has
-    ``condition`` as a plain coordinate, and this restores its index (``step`` is a dimension and
-    selectable as it is: ``ds.sel(step=0)``).
+    In the order of the ``condition`` coordinate, then by trial number; padding slots
+    (``trial_present`` 0) are left out.
     """
-    if "condition" in ds.coords and "condition" not in ds.indexes:
-        return ds.set_xindex("condition")
-    return ds
+    present = ds["trial_present"].values.astype(bool)
+    conditions = [str(c) for c in ds["condition"].values]
+    trials = [int(t) for t in ds["trial"].values]
+    return [(c, trials[t]) for i, c in enumerate(conditions) for t in np.flatnonzero(present[i])]
+
+
+def _slot(ds: xr.Dataset, condition: str, trial: int) -> tuple[int, int]:
+    """Positions of ``(condition, trial)`` along the two dimensions; ValueError for padding."""
+    try:
+        i = ds.indexes["condition"].get_loc(condition)
+        t = ds.indexes["trial"].get_loc(int(trial))
+    except KeyError:
+        raise ValueError(f"the subject dataset has no {condition} trial {trial}") from None
+    if not ds["trial_present"].values[i, t]:
+        raise ValueError(f"the subject dataset has no {condition} trial {trial}")
+    return int(i), int(t)
 
 
 def open_preprocessed(path, /) -> xr.Dataset:
-    """Load a ``results/exp/preprocessed/{subject}.nc`` file, with ``condition`` selectable.
+    """Load a ``results/exp/preprocessed/{subject}.nc`` file into memory.
 
-    Example: ``open_preprocessed("results/exp/preprocessed/S01.nc").sel(condition="V10", step=0)``.
+    The file needs nothing beyond :func:`xarray.open_dataset`: ``condition``, ``trial`` and
+    ``step`` are dimension coordinates, e.g.
+    ``xr.open_dataset("results/exp/preprocessed/S01.nc").sel(condition="V10", step=0)``;
+    this is a thin alias that opens, loads and closes the file.
     """
     with xr.open_dataset(path) as ds:
-        return index_conditions(ds.load())
+        return ds.load()
 
 
-def steps_from_dataset(ds: xr.Dataset, trial: int) -> list[StepSeries]:
-    """Rebuild the two :class:`StepSeries` of trial index ``trial`` from a subject dataset."""
+def steps_from_dataset(ds: xr.Dataset, /, *, condition: str, trial: int) -> list[StepSeries]:
+    """Rebuild the two :class:`StepSeries` of one trial (by condition and trial number)."""
+    i, t = _slot(ds, condition, trial)
     out = []
     for j, step in enumerate(ds["step"].values):
-        n = int(ds["n_samples"].values[trial, j])
-        kw = {k: ds[f"raw_{k}"].values[trial, j, :n] for k in _RAW_META}
+        n = int(ds["n_samples"].values[i, t, j])
+        kw = {k: ds[f"raw_{k}"].values[i, t, j, :n] for k in _RAW_META}
         out.append(
             StepSeries(
                 step=int(step),
-                plate_surface_z_m=float(ds["plate_surface_z_m"].values[trial, j]),
-                stance_leg=str(ds["stance_leg"].values[trial, j]),
-                stance_leg_length_m=float(ds["stance_leg_length_m"].values[trial, j]),
-                normalised={k: ds[f"norm_{k}"].values[trial, j] for k in _NORMALISED_META},
+                plate_surface_z_m=float(ds["plate_surface_z_m"].values[i, t, j]),
+                stance_leg=str(ds["stance_leg"].values[i, t, j]),
+                stance_leg_length_m=float(ds["stance_leg_length_m"].values[i, t, j]),
+                normalised={k: ds[f"norm_{k}"].values[i, t, j] for k in _NORMALISED_META},
                 **kw,
             )
         )
@@ -443,17 +519,17 @@ def analyse_subject(ds: xr.Dataset, /, *, settings: AnalysisSettings):
     subject = str(ds.attrs.get("subject", ""))
     rows = []
     angles: dict[tuple, list] = {}
-    for i in range(ds.sizes["trial"]):
-        cond = str(ds["condition"].values[i])
-        steps = steps_from_dataset(ds, i)
+    for cond, trial in present_trials(ds):
+        i, t = _slot(ds, cond, trial)
+        steps = steps_from_dataset(ds, condition=cond, trial=trial)
         base = {
             "subject": subject,
             "condition": cond,
-            "trial": int(ds["trial_number"].values[i]),
-            "file": str(ds["source_file"].values[i]),
-        } | _trial_record(ds, i)
-        mass = float(ds["mass_kg"].values[i])
-        leg = float(ds["leg_length_m"].values[i])
+            "trial": trial,
+            "file": str(ds["source_file"].values[i, t]),
+        } | _trial_record(ds, i, t)
+        mass = float(ds["mass_kg"].values[i, t])
+        leg = float(ds["leg_length_m"].values[i, t])
         speed = float(np.mean(np.concatenate([s.com_vx_m_per_s for s in steps])))
         td = {s.step: s.touchdown_s for s in steps}
         for st in steps:
@@ -501,16 +577,16 @@ TRIAL_RECORD_COLUMNS = [
 ]
 
 
-def _trial_record(ds: xr.Dataset, i: int) -> dict:
-    """The per-trial record (``TRIAL_RECORD_COLUMNS``) of trial index ``i``; NaN where a dataset lacks it."""
+def _trial_record(ds: xr.Dataset, i: int, t: int) -> dict:
+    """The per-trial record (``TRIAL_RECORD_COLUMNS``) of the trial at slot ``(i, t)``; NaN where a dataset lacks it."""
     rec = dict.fromkeys(TRIAL_RECORD_COLUMNS, np.nan)
     if "grf_sign" in ds:
         for j, step in enumerate(ds["step"].values):
             plate = next(p for p, st in STEPS.items() if st == int(step))
-            rec[f"grf_sign_plate{plate}"] = int(ds["grf_sign"].values[i, j])
+            rec[f"grf_sign_plate{plate}"] = int(ds["grf_sign"].values[i, t, j])
     for name in ("mirrored", "marker_cutoff_hz", "force_cutoff_hz"):
         if name in ds:
-            value = ds[name].values[i]
+            value = ds[name].values[i, t]
             rec[name] = int(value) if name == "mirrored" else float(value)
     return rec
 
