@@ -11,6 +11,7 @@ from types import MappingProxyType
 __all__ = [
     "ANALOG_RATE_HZ",
     "CONDITIONS",
+    "FIT_WINDOWS",
     "GRAVITY_M_PER_S2",
     "LANDMARK_LABELS",
     "LOWERED_PLATE2_Z_M",
@@ -27,6 +28,11 @@ CONDITIONS: tuple[str, ...] = ("V0", "V10", "C0", "C10")
 #: Conditions for which a virtual point is estimated. C0 has none: the block under the
 #: camouflage sheet makes the CoP that plate 2 reports not the foot's CoP.
 VP_CONDITIONS: tuple[str, ...] = ("V0", "V10", "C10")
+
+#: The two fit windows of the per-stance VP fit, as the percent of stance kept: 100 (all of
+#: stance) and 90 (the first ``analysis.drop_fraction`` of stance dropped). The paper calls them
+#: the "100 % dataset" and the "90 % dataset"; the ``dataset`` column of the VP tables holds them.
+FIT_WINDOWS: tuple[int, ...] = (100, 90)
 
 #: The twelve contract landmark labels, in contract order (docs/data-contract.md, "Landmarks").
 LANDMARK_LABELS: tuple[str, ...] = (

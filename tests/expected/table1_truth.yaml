@@ -22,6 +22,6 @@ rows:
 - {variable: velocity, steps: [0], truth: speed_m_per_s, scale: 1.0, abs_tol: 0.02,
    source: "ground_truth_subjects.csv:speed_m_per_s; issue 3: velocities within 0.02 m/s"}
 
-# R² of the 90 % dataset must land in the range the generator aims at (issue 2, item 4: "about
+# R² of the 90 % fit window must land in the range the generator aims at (issue 2, item 4: "about
 # 0.85-0.92"), in percent, for the condition means of Table 1.
 r2_90_range_pct: [85.0, 92.0]

@@ -45,7 +45,7 @@ rule exp_preprocess:
 register_targets(per_subject("results/exp/preprocessed/{subject}.nc"))
 
 
-# Stage: virtual_point (experimental half). VP of the 100 % and 90 % datasets, R^2,
+# Stage: virtual_point (experimental half). VP of the 100 % and 90 % fit windows, R^2,
 # impulses and gait timing for every stance of every subject, then the tidy
 # tables of results/exp/. One job for all subjects: the per-subject work is
 # ~0.3 s, far less than the start-up of a job (preprocessing, the expensive

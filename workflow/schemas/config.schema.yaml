@@ -114,7 +114,7 @@ properties:
     properties:
       n_normalised: {type: integer, minimum: 11, maximum: 1001, description: Samples per normalised stance., default: 101}
       r2_instants: {type: integer, minimum: 10, maximum: 1000, description: Stance instants per trial in R^2., default: 100}
-      drop_fraction: {type: number, minimum: 0, exclusiveMaximum: 0.5, description: Fraction of stance dropped for the 90 % dataset., default: 0.1}
+      drop_fraction: {type: number, minimum: 0, exclusiveMaximum: 0.5, description: Fraction of stance dropped for the 90 % fit window., default: 0.1}
       stats_conditions:
         type: array
         minItems: 2

@@ -15,7 +15,7 @@ impulses
 trial
     Preprocessing of one trial (reader dataset -> stance series).
 stance_analysis
-    Per-stance VP of the 100 % / 90 % datasets, impulses, timing.
+    Per-stance VP of the 100 % / 90 % fit windows, impulses, timing.
 subject
     Per-subject preprocessing (NetCDF) and per-stance / per-condition analysis.
 aggregate

@@ -10,7 +10,7 @@ import xarray as xr
 from matplotlib.colors import LinearSegmentedColormap
 
 from vprun.constants import GRAVITY_M_PER_S2
-from vprun.experiment.stance_analysis import AnalysisSettings, dataset_window
+from vprun.experiment.stance_analysis import AnalysisSettings, fit_window
 from vprun.experiment.subject import steps_from_dataset
 from vprun.plotting import CONDITION_COLOURS as _PALETTE_CONDITIONS
 from vprun.plotting import plt
@@ -91,7 +91,7 @@ def plot_grf_vectors(
         steps = steps_from_dataset(ds, condition=cond, trial=int(trial))
         st = next(s for s in steps if s.step == int(row["step"]))
         weight = float(ds["mass_kg"].sel(condition=cond, trial=int(trial))) * GRAVITY_M_PER_S2
-        keep = dataset_window(st, dropped=settings.drop_fraction)
+        keep = fit_window(st, dropped=settings.drop_fraction)
         # black at touch-down to the condition colour at take-off, as in the paper
         cmap = LinearSegmentedColormap.from_list(
             cond, ["black", VECTOR_COLOURS.get(cond, "tab:blue")]
@@ -112,7 +112,7 @@ def plot_grf_vectors(
             mfc="none",
             mec="k",
             mew=2,
-            label="VP (90 % dataset)",
+            label="VP (90 % fit window)",
         )
         ax.plot(0, 0, "+", color="k", ms=10, label="CoM")
         ax.set_title(f"{cond}, step {int(row['step'])}: {row['subject']} trial {int(row['trial'])}")
@@ -183,7 +183,7 @@ def plot_vp_by_condition(vp: pd.DataFrame, /, *, conditions: Sequence[str], step
                         alpha=alpha,
                         ms=7,
                         capsize=3,
-                        label=f"{d} % dataset" if k == 0 else None,
+                        label=f"{d} % fit window" if k == 0 else None,
                     )
         ax.set_xticks(range(len(conditions)), conditions)
         ax.set_ylabel(label)

@@ -1,4 +1,8 @@
-"""Per-stance quantities: VP (100 % and 90 % datasets), GRF angles, impulses, gait timing."""
+"""Per-stance quantities: VP (100 % and 90 % fit windows), GRF angles, impulses, gait timing.
+
+A fit window is the part of stance whose GRF lines enter the VP fit: all of it (100) or all but
+the first ``drop_fraction`` (90); the paper calls them the 100 % and the 90 % dataset.
+"""
 
 from __future__ import annotations
 
@@ -6,14 +10,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from vprun.constants import FIT_WINDOWS
 from vprun.experiment.impulses import impulse_scale, stance_impulses
 from vprun.experiment.trial import GRAVITY, StepSeries
 from vprun.experiment.virtual_point import grf_angle, line_distances, vp_angle, vp_least_squares
 
-__all__ = ["AnalysisSettings", "DATASETS", "dataset_window", "stance_vp", "stance_quantities"]
-
-#: Dataset name (percent of stance kept) -> used in tables as ``dataset``.
-DATASETS = (100, 90)
+__all__ = ["AnalysisSettings", "FIT_WINDOWS", "fit_window", "stance_vp", "stance_quantities"]
 
 
 @dataclass(frozen=True)
@@ -36,17 +38,17 @@ class AnalysisSettings:
             r2_instants=int(analysis.get("r2_instants", 100)),
         )
 
-    def dropped(self, dataset: int) -> float:
-        """Fraction of stance dropped at the start for a dataset (100 -> 0, 90 -> drop_fraction)."""
-        if dataset == 100:
+    def dropped(self, window: int) -> float:
+        """Fraction of stance dropped at the start for a fit window (100 -> 0, 90 -> drop_fraction)."""
+        if window == 100:
             return 0.0
-        if dataset == 90:
+        if window == 90:
             return self.drop_fraction
-        raise ValueError(f"dataset must be 100 or 90, got {dataset}")
+        raise ValueError(f"fit window must be 100 or 90, got {window}")
 
 
-def dataset_window(series: StepSeries, *, dropped: float) -> np.ndarray:
-    """Boolean mask of the stance samples in a dataset: t >= TD + dropped * stance time."""
+def fit_window(series: StepSeries, *, dropped: float) -> np.ndarray:
+    """Boolean mask of the stance samples in a fit window: t >= TD + dropped * stance time."""
     t = series.time_s
     return t >= t[0] + dropped * (t[-1] - t[0]) - 1e-12
 
@@ -61,10 +63,10 @@ def stance_vp(series: StepSeries, *, dropped: float, instants: int):
     theta_f, theta_vp : ndarray (instants,)
         GRF angle and angle of the line CoP -> VP at the instants (rad).
     spread : float
-        RMS perpendicular distance of the dataset's lines to the VP (m).
+        RMS perpendicular distance of the fit window's lines to the VP (m).
     n_lines : int
     """
-    mask = dataset_window(series, dropped=dropped)
+    mask = fit_window(series, dropped=dropped)
     pts = np.column_stack([series.cop_rel_x_m[mask], series.cop_rel_z_m[mask]])
     dirs = np.column_stack([series.grf_x_n[mask], series.grf_z_n[mask]])
     vp = vp_least_squares(pts, dirs)

@@ -19,7 +19,7 @@ import xarray as xr
 from vprun import constants
 from vprun.experiment.errors import DegenerateLinesError, TrialUnusableError
 from vprun.experiment.stance_analysis import (
-    DATASETS,
+    FIT_WINDOWS,
     AnalysisSettings,
     stance_quantities,
     stance_vp,
@@ -507,7 +507,7 @@ def analyse_subject(ds: xr.Dataset, /, *, settings: AnalysisSettings):
     -------
     stances : pandas.DataFrame
         One row per trial and step: timing, normalised impulses, speed,
-        duty factor (step 0), CoM height at touch-down, VP of both datasets
+        duty factor (step 0), CoM height at touch-down, VP of both fit windows
         (NaN for C0, with ``vp_status``), trial R^2 and line spread.
     vp : pandas.DataFrame
         ``VP_COLUMNS``: per condition (V0, V10, C10), step and dataset the
@@ -544,22 +544,22 @@ def analyse_subject(ds: xr.Dataset, /, *, settings: AnalysisSettings):
                 )
             else:
                 row["vp_status"] = "ok"
-                for dataset in DATASETS:
+                for window in FIT_WINDOWS:
                     try:
                         vp, th_f, th_vp, spread, n_lines = stance_vp(
-                            st, dropped=settings.dropped(dataset), instants=settings.r2_instants
+                            st, dropped=settings.dropped(window), instants=settings.r2_instants
                         )
                     except DegenerateLinesError as exc:
-                        row["vp_status"] = f"no VP for the {dataset} % dataset: {exc}"
+                        row["vp_status"] = f"no VP for the {window} % fit window: {exc}"
                         continue
                     row |= {
-                        f"vp_x_{dataset}_m": vp[0],
-                        f"vp_z_{dataset}_m": vp[1],
-                        f"vp_spread_{dataset}_m": spread,
-                        f"n_lines_{dataset}": n_lines,
-                        f"r2_trial_{dataset}": r_squared(th_f, th_vp),
+                        f"vp_x_{window}_m": vp[0],
+                        f"vp_z_{window}_m": vp[1],
+                        f"vp_spread_{window}_m": spread,
+                        f"n_lines_{window}": n_lines,
+                        f"r2_trial_{window}": r_squared(th_f, th_vp),
                     }
-                    angles.setdefault((cond, st.step, dataset), []).append((th_f, th_vp))
+                    angles.setdefault((cond, st.step, window), []).append((th_f, th_vp))
             rows.append(row)
     stances = pd.DataFrame(rows, columns=_stance_columns())
     vp = _vp_table(stances, angles, subject)
@@ -616,7 +616,7 @@ def _stance_columns() -> list[str]:
         "vp_status",
         *TRIAL_RECORD_COLUMNS,
     ]
-    for d in DATASETS:
+    for d in FIT_WINDOWS:
         cols += [f"vp_x_{d}_m", f"vp_z_{d}_m", f"r2_trial_{d}", f"vp_spread_{d}_m", f"n_lines_{d}"]
     return cols
 
@@ -625,7 +625,7 @@ def _vp_table(stances: pd.DataFrame, angles: dict, subject: str) -> pd.DataFrame
     rows = []
     for cond in VP_CONDITIONS:
         for step in STEPS.values():
-            for d in DATASETS:
+            for d in FIT_WINDOWS:
                 sel = stances[(stances["condition"] == cond) & (stances["step"] == step)]
                 sel = sel[np.isfinite(sel[f"vp_x_{d}_m"].astype(float))]
                 pairs = angles.get((cond, step, d), [])

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
+from vprun.constants import FIT_WINDOWS
 from vprun.stats.hypothesis_tests import posthoc_sidak, rm_anova, ttests_against_zero
 
 __all__ = [
@@ -67,8 +68,9 @@ class Table1Variable:
         "vp" (vp_per_subject.csv) or "gait" (gait_per_subject.csv).
     column : str
         Source column.
-    dataset : int or None
-        90 or 100 for VP-table variables.
+    fit_window : int or None
+        90 or 100 for VP-table variables: the fit window, the ``dataset`` column of
+        ``vp_per_subject.csv``.
     scale : float
         Factor from SI to the paper unit.
     decimals : int
@@ -84,7 +86,7 @@ class Table1Variable:
     unit: str
     source: str
     column: str
-    dataset: int | None
+    fit_window: int | None
     scale: float
     decimals: int
     steps: tuple[int, ...] = (-1, 0)
@@ -284,8 +286,8 @@ def per_subject_values(
     for var in variables:
         src = vp if var.source == "vp" else gait
         sel = src[src["condition"].isin(conditions) & src["step"].isin(var.steps)]
-        if var.dataset is not None:
-            sel = sel[sel["dataset"].astype(int) == var.dataset]
+        if var.fit_window is not None:
+            sel = sel[sel["dataset"].astype(int) == var.fit_window]
         frames.append(
             pd.DataFrame(
                 {
@@ -424,18 +426,18 @@ def assemble_table1(
 
 
 def vp_ttests(vp: pd.DataFrame, /, *, conditions: Sequence[str]) -> pd.DataFrame:
-    """One-sample t-tests of VPx and VPz against 0 per condition, step and dataset (Šidák over conditions).
+    """One-sample t-tests of VPx and VPz against 0 per condition, step and fit window (Šidák over conditions).
 
     Returns ``coordinate, step, dataset, condition, n, mean_cm, T, dof, p_unc, p_sidak``.
     """
     frames = []
     for coord in ("vp_x_m", "vp_z_m"):
         for step in sorted(vp["step"].unique()):
-            for dataset in (100, 90):
-                sel = vp[(vp["step"] == step) & (vp["dataset"].astype(int) == dataset)]
+            for window in FIT_WINDOWS:
+                sel = vp[(vp["step"] == step) & (vp["dataset"].astype(int) == window)]
                 vals = {c: sel.loc[sel["condition"] == c, coord].to_numpy() for c in conditions}
                 res = ttests_against_zero(vals)
-                res.insert(0, "dataset", dataset)
+                res.insert(0, "dataset", window)
                 res.insert(0, "step", int(step))
                 res.insert(0, "coordinate", coord.split("_")[1])
                 res["mean"] = res["mean"] * 100.0

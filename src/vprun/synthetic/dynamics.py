@@ -8,7 +8,7 @@ smooth scatter angle delta(s). The CoM obeys m a = GRF + m g, integrated with
 ballistic (closed form).
 
 The scatter is shaped so that the least-squares VP of the scattered lines of
-the 90 % dataset is exactly the model VP (:func:`shape_scatter`): random
+the 90 % fit window is exactly the model VP (:func:`shape_scatter`): random
 angular scatter alone moves the least-squares point by centimetres.
 
 Frames: lab x forward, z up; the lines are expressed relative to the CoM.
@@ -113,7 +113,7 @@ class StanceSpec:
 
 
 #: The scatter fades in between these stance fractions, so that lines near the start of
-#: the 90 % dataset (whose first sample depends on the touch-down detection) lie on the VP.
+#: the 90 % fit window (whose first sample depends on the touch-down detection) lie on the VP.
 SCATTER_TAPER = (0.12, 0.22)
 
 

@@ -56,7 +56,7 @@ __all__ = [
     "r_squared_lines",
 ]
 
-#: Stance threshold (N) and dropped fraction of the 90 % dataset used for the truths (docs/data-contract.md §6 defaults).
+#: Stance threshold (N) and dropped fraction of the 90 % fit window used for the truths (docs/data-contract.md §6 defaults).
 STANCE_THRESHOLD_N = 20.0
 DROP_FRACTION = 0.10
 #: Highest frequency (Hz) in the GRF-direction scatter (well below the 50 Hz force filter).

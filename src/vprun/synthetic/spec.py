@@ -43,7 +43,7 @@ PLATE2_Z: dict[str, float] = {"V0": 0.0, "V10": -0.1, "C0": -0.1, "C10": -0.1}
 #: Height of the surface the foot meets at step 0 (m): C0 has the block on the lowered plate.
 FOOT_GROUND_Z_STEP0: dict[str, float] = {"V0": 0.0, "V10": -0.1, "C0": 0.0, "C10": -0.1}
 
-# Means (m) of the subject-level VP around Table 1 (90 % dataset). C0 is not in
+# Means (m) of the subject-level VP around Table 1 (90 % fit window). C0 is not in
 # the table: its step -1 is like C10's (the subject does not know which comes),
 # its step 0 (level, on the block) like V0's.
 _VP_X_MEAN = {
@@ -125,7 +125,7 @@ class SyntheticSettings:
         S.d. of marker jitter (m); the jitter has zero Winter-weighted mean, so
         the Winter CoM of the markers stays exactly the simulated CoM.
     r2_90_target : float
-        Target R^2 of the 90 % dataset that sets the GRF-direction scatter;
+        Target R^2 of the 90 % fit window that sets the GRF-direction scatter;
         each subject draws its own value around it (s.d. 0.008, within
         +-0.02); R^2 of docs/data-contract.md §6 of the noise-free lines comes out about
         0.01 lower. 1 = no scatter.
