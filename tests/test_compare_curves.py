@@ -263,7 +263,7 @@ def test_comparison_curves_combine_both_sides_and_plot():
     )
     assert out["model_com_vx_m_per_s"].sel(step=1).values == pytest.approx(np.full(5, 6.0))
     assert out.attrs["model_dz_m"] == pytest.approx(-0.1)
-    assert out.attrs["n_subject_datasets"] == 2
+    assert out.attrs["n_subjects_used"] == 2
     for var in out.data_vars.values():
         if var.dtype.kind in "fiu":
             assert "units" in var.attrs

@@ -371,7 +371,7 @@ def model_curves(
 
 
 def comparison_curves(
-    subject_datasets: Sequence[xr.Dataset],
+    subjects: Sequence[xr.Dataset],
     stepdown: xr.Dataset,
     /,
     *,
@@ -388,7 +388,7 @@ def comparison_curves(
     ``(step, model_phase)``; see :func:`across_subjects` and :func:`model_curves`.
     Subjects without any trial are skipped.
     """
-    used = [d for d in subject_datasets if int(d["trial_present"].sum()) > 0]
+    used = [d for d in subjects if int(d["trial_present"].sum()) > 0]
     if not used:
         raise ValueError("no subject has any usable trial")
     per_subject = [
@@ -408,6 +408,6 @@ def comparison_curves(
         experiment_within_subject=statistic,
         experiment_across_subjects="mean, s.d. (ddof 1), s.e. = s.d./sqrt(N) over subjects",
         model_dz_m=float(dz),
-        n_subject_datasets=len(used),
+        n_subjects_used=len(used),
     )
     return out

@@ -11,7 +11,7 @@ from matplotlib.colors import LinearSegmentedColormap
 
 from vprun.constants import GRAVITY_M_PER_S2
 from vprun.experiment.stance_analysis import AnalysisSettings, fit_window
-from vprun.experiment.subject import steps_from_dataset
+from vprun.experiment.subject import trial_steps
 from vprun.plotting import CONDITION_COLOURS as _PALETTE_CONDITIONS
 from vprun.plotting import plt
 
@@ -88,7 +88,7 @@ def plot_grf_vectors(
             _no_trials(ax, f"no trials with a VP\nfor {cond}")
             ax.set_xlabel("x relative to CoM [cm]")
             continue
-        steps = steps_from_dataset(ds, condition=cond, trial=int(trial))
+        steps = trial_steps(ds, condition=cond, trial=int(trial))
         st = next(s for s in steps if s.step == int(row["step"]))
         weight = float(ds["mass_kg"].sel(condition=cond, trial=int(trial))) * GRAVITY_M_PER_S2
         keep = fit_window(st, dropped=settings.drop_fraction)

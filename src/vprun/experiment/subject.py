@@ -41,9 +41,9 @@ __all__ = [
     "NO_VP_CONDITIONS",
     "VP_CONDITIONS",
     "preprocess_subject",
-    "subject_dataset",
+    "pack_subject",
     "analyse_subject",
-    "steps_from_dataset",
+    "trial_steps",
     "TRIAL_RECORD_COLUMNS",
     "open_preprocessed",
     "present_trials",
@@ -121,7 +121,7 @@ def preprocess_subject(
     Returns
     -------
     dataset : xarray.Dataset
-        See :func:`subject_dataset`.
+        See :func:`pack_subject`.
     excluded : pandas.DataFrame
         ``subject, condition, trial, file, reason`` of every unusable trial. Any exception
         while one trial is read or preprocessed ends here (containment, issue 13): a
@@ -189,7 +189,7 @@ def preprocess_subject(
                 series,
             )
         )
-    return subject_dataset(kept, subject=str(subjects[0]), settings=settings), pd.DataFrame(
+    return pack_subject(kept, subject=str(subjects[0]), settings=settings), pd.DataFrame(
         excluded, columns=EXCLUSION_COLUMNS
     )
 
@@ -206,7 +206,7 @@ def _condition_key(col: pd.Series) -> pd.Series:
     return col
 
 
-def subject_dataset(kept, /, *, subject: str, settings: PreprocessSettings) -> xr.Dataset:
+def pack_subject(kept, /, *, subject: str, settings: PreprocessSettings) -> xr.Dataset:
     """Pack preprocessed trials into one dataset with dimensions condition, trial, step, phase, sample.
 
     ``condition`` (the four contract conditions in table order, then any other condition of the
@@ -480,7 +480,7 @@ def open_preprocessed(path, /) -> xr.Dataset:
         return ds.load()
 
 
-def steps_from_dataset(ds: xr.Dataset, /, *, condition: str, trial: int) -> list[StepSeries]:
+def trial_steps(ds: xr.Dataset, /, *, condition: str, trial: int) -> list[StepSeries]:
     """Rebuild the two :class:`StepSeries` of one trial (by condition and trial number)."""
     i, t = _slot(ds, condition, trial)
     out = []
@@ -521,7 +521,7 @@ def analyse_subject(ds: xr.Dataset, /, *, settings: AnalysisSettings):
     angles: dict[tuple, list] = {}
     for cond, trial in present_trials(ds):
         i, t = _slot(ds, cond, trial)
-        steps = steps_from_dataset(ds, condition=cond, trial=trial)
+        steps = trial_steps(ds, condition=cond, trial=trial)
         base = {
             "subject": subject,
             "condition": cond,
