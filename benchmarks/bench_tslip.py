@@ -48,8 +48,8 @@ from vprun.tslip.datasets import (
     base_gait_from_config,
     controller_from_config,
     limits_from_config,
+    pack_stepdown,
     solver_from_config,
-    stepdown_dataset,
 )
 from vprun.tslip.engine import SolverSettings, integrate_stance
 from vprun.tslip.stepdown import simulate_stepdown
@@ -67,7 +67,7 @@ def _gait(sim, base, dz, engine, n_samples=None):
         limits=limits_from_config(sim),
         n_samples=int(sim["n_normalised"]) if n_samples is None else n_samples,
     )
-    ds = stepdown_dataset(run, base, sim)
+    ds = pack_stepdown(run, base, sim)
     return run, ds
 
 

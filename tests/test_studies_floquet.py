@@ -16,7 +16,7 @@ from vprun.studies.floquet import (
     OPEN_LOOP_STATE,
     closed_loop_jacobian,
     closed_loop_state_names,
-    floquet_dataset,
+    floquet_analysis,
     open_loop_jacobian,
 )
 from vprun.tslip.configure import base_gait_from_config, controller_from_config
@@ -97,7 +97,7 @@ def test_closed_loop_multipliers_predict_the_decay_of_a_small_perturbation(
 
 def test_floquet_dataset_layout_and_units(base, tmp_path):
     ctrl = controller_from_config(SIM, -0.1)
-    ds = floquet_dataset(base, ctrl)
+    ds = floquet_analysis(base, ctrl)
     assert list(ds["loop"].values) == ["open", "closed"]
     assert list(ds["state"].values) == list(closed_loop_state_names(ctrl))
     for name in ("multiplier_real", "multiplier_imag", "multiplier_abs", "eigenvector"):

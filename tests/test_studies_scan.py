@@ -24,10 +24,10 @@ from vprun.studies.controller import (
     scan_settings,
     setting_name,
 )
-from vprun.studies.maps import MAPS, combine_maps, map_part_dataset
-from vprun.studies.scan import combine_scan, max_drop_dataset, scan_part_dataset
+from vprun.studies.maps import MAPS, combine_maps, run_map_part
+from vprun.studies.scan import combine_scan, pack_max_drop, pack_scan_part
 from vprun.studies.sweep import chunk_points, sweep_points
-from vprun.studies.sweep_run import combine_sweep, sweep_chunk_dataset
+from vprun.studies.sweep_run import combine_sweep, run_sweep_chunk
 from vprun.tslip.configure import base_gait_from_config
 
 SIM = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["simulation"]
@@ -86,7 +86,7 @@ def test_scan_part_combine_choice_and_claims(base, tmp_path):
     ]
     assert len({setting_name(r.setting) for r in same}) == 1
     assert len({r.max_drop_m for r in same}) == 1
-    part = scan_part_dataset(results, dzs, within_steps=20)
+    part = pack_scan_part(results, dzs, within_steps=20)
     scan = combine_scan([part], sim)
     assert scan["recovery_status"].dims == (
         "trunk_measure",
@@ -111,7 +111,7 @@ def test_scan_part_combine_choice_and_claims(base, tmp_path):
         )
         < 0.30
     )
-    md = max_drop_dataset(scan, sim)
+    md = pack_max_drop(scan, sim)
     assert md["max_drop_m"].attrs["units"] == "m" and "dz_m" not in md.dims
     write_netcdf(scan, tmp_path / "scan.nc")
     write_netcdf(md, tmp_path / "max_drop.nc")
@@ -156,7 +156,7 @@ def test_stability_maps_have_one_panel_per_map(base):
         n_steps=40,
         parts=2,
     )
-    parts = [map_part_dataset(sim, name, p, base=base) for name in MAPS for p in range(2)]
+    parts = [run_map_part(sim, name, p, base=base) for name in MAPS for p in range(2)]
     sm = combine_maps(parts, sim)
     assert sm["drop_radius_status"].dims == ("dz_m", "r_vp_m")
     assert sm["drop_share_status"].dims == ("dz_m", "drop_share_k_xdot0_share")
@@ -185,7 +185,7 @@ def test_no_sweep_axis_fails_at_every_value_but_one():
     }
     sim["sweep"] = sweep
     sim["stepdown"]["n_steps"] = 60
-    chunks = [sweep_chunk_dataset(p, sim) for p in chunk_points(sweep).values()]
+    chunks = [run_sweep_chunk(p, sim) for p in chunk_points(sweep).values()]
     ds = combine_sweep(chunks, sweep)
     assert ds["recovery_status"].sizes == {
         "dz_m": 1,
@@ -263,7 +263,7 @@ def test_config_default_controller_is_the_scan_choice(base):
     settings = scan_settings(SIM["k_vp_scan"])
     dzs = SIM["stepdown"]["dz_m"]
     parts = [
-        scan_part_dataset(
+        pack_scan_part(
             evaluate_settings(base, SIM, [s for s in settings if s["trunk_measure"] == m], dzs),
             dzs,
             within_steps=20,

@@ -14,15 +14,15 @@ from vprun.outputs import write_netcdf
 from vprun.provenance import netcdf_provenance
 from vprun.tslip.datasets import (
     PER_STEP_COLUMNS,
-    base_gait_dataset,
     base_gait_from_config,
-    base_gait_from_dataset,
     combine_stepdown,
     controller_from_config,
-    stepdown_dataset,
+    pack_base_gait,
+    pack_stepdown,
     stepdown_per_step_table,
     stepdown_recovery_table,
     table2,
+    unpack_base_gait,
 )
 from vprun.tslip.figures import FIGURES, make_figure
 from vprun.tslip.stepdown import simulate_stepdown
@@ -42,16 +42,16 @@ def small_sim():
 def results(small_sim, tmp_path_factory):
     out = tmp_path_factory.mktemp("sim")
     bg = base_gait_from_config(small_sim)
-    base_ds = base_gait_dataset(bg, small_sim)
+    base_ds = pack_base_gait(bg, small_sim)
     write_netcdf(base_ds, out / "base.nc", provenance=netcdf_provenance(small_sim))
     with xr.open_dataset(out / "base.nc") as ds:
-        base = base_gait_from_dataset(ds.load(), small_sim)
+        base = unpack_base_gait(ds.load(), small_sim)
     parts = []
     for dz in small_sim["stepdown"]["dz_m"]:
         run = simulate_stepdown(
             base, dz=dz, n_steps=6, controller=controller_from_config(small_sim, dz)
         )
-        parts.append(stepdown_dataset(run, base, small_sim))
+        parts.append(pack_stepdown(run, base, small_sim))
     sd = combine_stepdown(parts)
     write_netcdf(sd, out / "stepdown.nc", provenance=netcdf_provenance(small_sim))
     return {"dir": out, "base": base_ds, "stepdown": sd}
@@ -88,9 +88,9 @@ def test_stepdown_status_per_gait_is_stored(results):
     # reason and step are stored
     sim = copy.deepcopy(SIM)
     sim["controller"].update(k_vp=0.125, k_xdot0_ratio_at_10cm=0.5, k_xdot0_ratio_at_40cm=0.3)
-    base = base_gait_from_dataset(results["base"], sim)
+    base = unpack_base_gait(results["base"], sim)
     run = simulate_stepdown(base, dz=-0.4, n_steps=6, controller=controller_from_config(sim, -0.4))
-    d = stepdown_dataset(run, base, {**sim, "stepdown": {**sim["stepdown"], "n_steps": 6}})
+    d = pack_stepdown(run, base, {**sim, "stepdown": {**sim["stepdown"], "n_steps": 6}})
     assert d["status"].item() == "fall" and d["recovery_status"].item() == "fell"
     fs = int(d["failed_step"])
     assert int(d["fall_step"]) == fs
@@ -157,15 +157,15 @@ def test_a_base_gait_that_does_not_converge_is_recorded_and_the_stepdown_carries
     sim["stepdown"]["n_steps"] = 3
     bg = base_gait_from_config(sim)
     assert bg.status != "ok"
-    ds = base_gait_dataset(bg, sim)
+    ds = pack_base_gait(bg, sim)
     write_netcdf(ds, tmp_path / "base.nc")
     with xr.open_dataset(tmp_path / "base.nc") as stored:
         assert stored["status"].item() == bg.status
         assert stored["status_reason"].item() != "none"
-        base = base_gait_from_dataset(stored.load(), sim)
+        base = unpack_base_gait(stored.load(), sim)
     assert base.status != "ok"
     run = simulate_stepdown(base, dz=-0.1, n_steps=3, controller=controller_from_config(sim, -0.1))
-    sd = stepdown_dataset(run, base, sim)
+    sd = pack_stepdown(run, base, sim)
     write_netcdf(sd, tmp_path / "sd.nc")
     assert sd["status"].item() == f"base_gait_{bg.status}"
     assert (sd["step_status"].values == "not_run").all()

@@ -3,7 +3,7 @@
 from vprun.logs import script_logging
 from vprun.outputs import write_netcdf
 from vprun.provenance import netcdf_provenance
-from vprun.tslip.datasets import base_gait_dataset, base_gait_from_config
+from vprun.tslip.datasets import base_gait_from_config, pack_base_gait
 
 with script_logging(snakemake.log[0]) as log:
     sim = snakemake.params.sim
@@ -15,4 +15,4 @@ with script_logging(snakemake.log[0]) as log:
         bg.theta_l,
         bg.excursion,
     )
-    write_netcdf(base_gait_dataset(bg, sim), snakemake.output.nc, provenance=netcdf_provenance(sim))
+    write_netcdf(pack_base_gait(bg, sim), snakemake.output.nc, provenance=netcdf_provenance(sim))

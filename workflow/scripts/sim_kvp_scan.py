@@ -5,7 +5,7 @@ import xarray as xr
 from vprun.logs import script_logging
 from vprun.outputs import write_netcdf
 from vprun.provenance import netcdf_provenance
-from vprun.studies.scan import combine_scan, max_drop_dataset
+from vprun.studies.scan import combine_scan, pack_max_drop
 
 with script_logging(snakemake.log[0]) as log:
     sim = snakemake.params.sim
@@ -24,5 +24,5 @@ with script_logging(snakemake.log[0]) as log:
     )
     write_netcdf(scan, snakemake.output.nc, provenance=netcdf_provenance(sim))
     write_netcdf(
-        max_drop_dataset(scan, sim), snakemake.output.max_drop, provenance=netcdf_provenance(sim)
+        pack_max_drop(scan, sim), snakemake.output.max_drop, provenance=netcdf_provenance(sim)
     )

@@ -6,7 +6,7 @@ from vprun.logs import script_logging
 from vprun.outputs import write_netcdf
 from vprun.provenance import netcdf_provenance
 from vprun.tslip.configure import controller_from_config, limits_from_config, solver_from_config
-from vprun.tslip.datasets import base_gait_from_dataset, stepdown_dataset
+from vprun.tslip.datasets import pack_stepdown, unpack_base_gait
 from vprun.tslip.stepdown import simulate_stepdown
 
 with script_logging(snakemake.log[0]) as log:
@@ -14,7 +14,7 @@ with script_logging(snakemake.log[0]) as log:
     t = sim["terrain"]
     dz = float(t["pothole_dz_m"])
     with xr.open_dataset(snakemake.input.base) as ds:
-        base = base_gait_from_dataset(ds.load(), sim)
+        base = unpack_base_gait(ds.load(), sim)
     run = simulate_stepdown(
         base,
         dz=dz,
@@ -36,5 +36,5 @@ with script_logging(snakemake.log[0]) as log:
         run.failed_step,
     )
     write_netcdf(
-        stepdown_dataset(run, base, sim), snakemake.output.nc, provenance=netcdf_provenance(sim)
+        pack_stepdown(run, base, sim), snakemake.output.nc, provenance=netcdf_provenance(sim)
     )

@@ -5,15 +5,15 @@ import xarray as xr
 from vprun.logs import script_logging
 from vprun.outputs import write_netcdf
 from vprun.provenance import netcdf_provenance
-from vprun.studies.maps import map_part_dataset
-from vprun.tslip.datasets import base_gait_from_dataset
+from vprun.studies.maps import run_map_part
+from vprun.tslip.datasets import unpack_base_gait
 
 with script_logging(snakemake.log[0]) as log:
     sim = snakemake.params.sim
     name, part = snakemake.params.map_part.rsplit("_", 1)
     with xr.open_dataset(snakemake.input.base) as ds:
-        base = base_gait_from_dataset(ds.load(), sim)
-    out = map_part_dataset(sim, name, int(part), base=base, log=log)
+        base = unpack_base_gait(ds.load(), sim)
+    out = run_map_part(sim, name, int(part), base=base, log=log)
     log.info("map %s part %s: %d gaits", name, part, out.attrs["n_gaits"])
     write_netcdf(
         out,

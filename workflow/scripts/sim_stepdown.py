@@ -6,11 +6,11 @@ from vprun.logs import script_logging
 from vprun.outputs import write_netcdf
 from vprun.provenance import netcdf_provenance
 from vprun.tslip.datasets import (
-    base_gait_from_dataset,
     controller_from_config,
     limits_from_config,
+    pack_stepdown,
     solver_from_config,
-    stepdown_dataset,
+    unpack_base_gait,
 )
 from vprun.tslip.stepdown import simulate_stepdown
 
@@ -18,7 +18,7 @@ with script_logging(snakemake.log[0]) as log:
     sim = snakemake.params.sim
     dz = float(snakemake.params.dz)
     with xr.open_dataset(snakemake.input.base) as ds:
-        base = base_gait_from_dataset(ds.load(), sim)
+        base = unpack_base_gait(ds.load(), sim)
     run = simulate_stepdown(
         base,
         dz=dz,
@@ -31,5 +31,5 @@ with script_logging(snakemake.log[0]) as log:
     )
     log.info("dz %+.2f m: %s %s (step %s)", dz, run.status, run.reason, run.failed_step)
     write_netcdf(
-        stepdown_dataset(run, base, sim), snakemake.output.nc, provenance=netcdf_provenance(sim)
+        pack_stepdown(run, base, sim), snakemake.output.nc, provenance=netcdf_provenance(sim)
     )

@@ -5,14 +5,14 @@ import time
 from vprun.logs import script_logging
 from vprun.outputs import write_netcdf
 from vprun.provenance import netcdf_provenance
-from vprun.studies.sweep_run import sweep_chunk_dataset
+from vprun.studies.sweep_run import run_sweep_chunk
 from vprun.tslip.engine import compile_kernels
 
 with script_logging(snakemake.log[0]) as log:
     compile_kernels()  # loads numba's cache (rule numba_warmup wrote it)
     log.info("start-up: %.2f s CPU (interpreter, imports, numba cache)", time.process_time())
     points = [tuple(p) for p in snakemake.params.points]
-    ds = sweep_chunk_dataset(points, snakemake.params.sim)
+    ds = run_sweep_chunk(points, snakemake.params.sim)
     log.info(
         "chunk %s: %d points, %.2f s CPU in all",
         snakemake.wildcards.chunk,

@@ -50,7 +50,7 @@ __all__ = [
     "ReturnMapJacobian",
     "open_loop_jacobian",
     "closed_loop_jacobian",
-    "floquet_dataset",
+    "floquet_analysis",
 ]
 
 OPEN_LOOP_STATE = ("z", "theta", "xdot", "thetadot")
@@ -222,7 +222,7 @@ def closed_loop_jacobian(
     )
 
 
-def floquet_dataset(
+def floquet_analysis(
     base: BaseGait,
     controller: ControllerSettings,
     *,

@@ -29,7 +29,7 @@ from vprun.tslip.configure import base_gait_from_config
 from vprun.tslip.gait import BaseGait
 from vprun.tslip.recovery import recovery_measure
 
-__all__ = ["MAPS", "map_axes", "map_part_points", "map_part_dataset", "combine_maps"]
+__all__ = ["MAPS", "map_axes", "map_part_points", "run_map_part", "combine_maps"]
 
 #: map name -> (first axis, second axis)
 MAPS = {
@@ -68,7 +68,7 @@ def _setting(name: str, u: float, v: float, cfg) -> tuple[dict, float, float | N
     return {"k_vp": u, "k_xdot_at_10cm": v, "k_xdot_at_40cm": v}, float(cfg["kvp_kxdot_dz_m"]), None
 
 
-def map_part_dataset(
+def run_map_part(
     sim: Mapping[str, Any], name: str, part: int, *, base: BaseGait | None = None, log=None
 ) -> xr.Dataset:
     """Simulate one part of map ``name`` (dimension ``point``)."""

@@ -2,7 +2,7 @@
 
 The scan evaluates every setting of ``simulation.k_vp_scan`` (trunk measure x k_vp x desired-speed
 update x k_xdot x k_xdot0 share; :func:`vprun.studies.controller.scan_settings`) over the
-step-down drops; one job per trunk measure (:func:`scan_part_dataset`, dimension ``setting``),
+step-down drops; one job per trunk measure (:func:`pack_scan_part`, dimension ``setting``),
 gridded by :func:`combine_scan` (one dimension per setting key, then ``dz_m``).
 
 Default choice (:func:`choose_default`), robust rather than a knife edge: the largest recoverable
@@ -32,10 +32,10 @@ from vprun.tslip.control import SPEED_REFERENCES
 from vprun.tslip.datasets import recovery_variables
 
 __all__ = [
-    "scan_part_dataset",
+    "pack_scan_part",
     "combine_scan",
     "choose_default",
-    "max_drop_dataset",
+    "pack_max_drop",
     "N_RUNNERS_UP",
 ]
 
@@ -56,7 +56,7 @@ _KEY_ATTRS = {
 }
 
 
-def scan_part_dataset(
+def pack_scan_part(
     results: Sequence[SettingResult], dzs: Sequence[float], *, within_steps: int
 ) -> xr.Dataset:
     """Evaluated settings along a ``setting`` dimension (and ``dz_m``)."""
@@ -241,7 +241,7 @@ def combine_scan(parts: Sequence[xr.Dataset], sim: Mapping[str, Any]) -> xr.Data
     return grid
 
 
-def max_drop_dataset(scan: xr.Dataset, sim: Mapping[str, Any]) -> xr.Dataset:
+def pack_max_drop(scan: xr.Dataset, sim: Mapping[str, Any]) -> xr.Dataset:
     """``results/sim/max_drop.nc``: the largest recoverable drop of every scanned setting."""
     md = sim["max_drop"]
     ds = scan[["max_drop_m", "n_gaits"]].copy()

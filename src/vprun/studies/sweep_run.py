@@ -18,7 +18,7 @@ from vprun.tslip.gait import BaseGait
 from vprun.tslip.quantities import step_quantities
 from vprun.tslip.recovery import recovery_measure
 
-__all__ = ["sweep_chunk_dataset", "combine_sweep"]
+__all__ = ["run_sweep_chunk", "combine_sweep"]
 
 _AXIS_META = {
     "dz_m": ("m", "step-down height"),
@@ -36,7 +36,7 @@ _AXIS_META = {
 }
 
 
-def sweep_chunk_dataset(points: Sequence[Sequence], sim: Mapping[str, Any]) -> xr.Dataset:
+def run_sweep_chunk(points: Sequence[Sequence], sim: Mapping[str, Any]) -> xr.Dataset:
     """Simulate the grid points of one chunk (``point`` dimension)."""
     n_steps = int(sim["stepdown"]["n_steps"])
     tol = float(sim["stepdown"]["recovery_tol"])

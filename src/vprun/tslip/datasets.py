@@ -52,9 +52,9 @@ __all__ = [
     "limits_from_config",
     "controller_from_config",
     "base_gait_from_config",
-    "base_gait_dataset",
-    "base_gait_from_dataset",
-    "stepdown_dataset",
+    "pack_base_gait",
+    "unpack_base_gait",
+    "pack_stepdown",
     "combine_stepdown",
     "recovery_variables",
     "table2",
@@ -86,7 +86,7 @@ def _attrs_json(obj) -> str:
     return json.dumps(obj, sort_keys=True, default=str)
 
 
-def base_gait_dataset(bg: BaseGait, sim: Mapping[str, Any]) -> xr.Dataset:
+def pack_base_gait(bg: BaseGait, sim: Mapping[str, Any]) -> xr.Dataset:
     """Base gait: fixed point, controls, residual, Table 2 quantities, stance series."""
     n = int(sim["n_normalised"])
     prm = bg.params
@@ -157,7 +157,7 @@ def base_gait_dataset(bg: BaseGait, sim: Mapping[str, Any]) -> xr.Dataset:
     return ds
 
 
-def base_gait_from_dataset(ds: xr.Dataset, sim: Mapping[str, Any]) -> BaseGait:
+def unpack_base_gait(ds: xr.Dataset, sim: Mapping[str, Any]) -> BaseGait:
     """Rebuild the :class:`BaseGait` from ``base_gait.nc`` (the step is re-simulated).
 
     A base gait stored as not converged keeps its status (the step-down runs then record
@@ -239,7 +239,7 @@ def _run_arrays(run: GaitRun, base: BaseGait, *, n_steps: int, n_samples: int):
     return q, states, step_status, step_reason, deviation, series
 
 
-def stepdown_dataset(run: GaitRun, base: BaseGait, sim: Mapping[str, Any]) -> xr.Dataset:
+def pack_stepdown(run: GaitRun, base: BaseGait, sim: Mapping[str, Any]) -> xr.Dataset:
     """One step-down gait: per-step quantities, states, stance series, status and recovery."""
     n_steps = int(sim["stepdown"]["n_steps"])
     n = int(sim["n_normalised"])
