@@ -143,13 +143,13 @@ def _subjects():
         (a, m_a, 1.0, (5.0, 0.2), -5.0, 2.0, 12.5, 2.0, 0.5, 3.0),
         (b, m_b, 1.1, (5.4, 0.4), -7.0, 4.0, 14.5, 3.0, 0.7, 2.0),
     ):
-        i = 0  # the V0 trial, step 0 (index 1 of the step dim)
-        ds["norm_com_height_m"].values[i, 1] = h0 - 0.05 * S1
-        ds["norm_com_vx_m_per_s"].values[i, 1] = v0[0] - v0[1] * S1
-        ds["norm_trunk_angle_rad"].values[i, 1] = np.radians(t0 + dt * S1)
-        ds["norm_kinetic_energy_j"].values[i, 1] = m * (k0 - dk * S1)
-        ds["norm_grf_x_bw"].values[i, 1] = -gx * S2
-        ds["norm_grf_z_bw"].values[i, 1] = gz * S1
+        i = (0, 0)  # the V0 trial (condition 0, trial 1), step 0 (index 1 of the step dim)
+        ds["norm_com_height_m"].values[(*i, 1)] = h0 - 0.05 * S1
+        ds["norm_com_vx_m_per_s"].values[(*i, 1)] = v0[0] - v0[1] * S1
+        ds["norm_trunk_angle_rad"].values[(*i, 1)] = np.radians(t0 + dt * S1)
+        ds["norm_kinetic_energy_j"].values[(*i, 1)] = m * (k0 - dk * S1)
+        ds["norm_grf_x_bw"].values[(*i, 1)] = -gx * S2
+        ds["norm_grf_z_bw"].values[(*i, 1)] = gz * S1
     return [a, b]
 
 

@@ -54,3 +54,30 @@ def test_code_uses_the_constants_instead_of_restating_them():
     )
     assert trial.GRAVITY == dynamics.G == constants.GRAVITY_M_PER_S2
     assert trial.STEPS == dict(constants.PLATE_STEP)
+
+
+def test_plate_lowering_and_drops_follow_the_contract():
+    # docs/data-contract.md §5: plate 2 lowered in V10, C10 and C0; C0's block keeps the step level
+    assert constants.LOWERED_PLATE2_Z_M == -0.10
+    assert set(constants.PLATE2_LOWERED_CONDITIONS) == {"V10", "C0", "C10"}
+    assert constants.DROP_CONDITIONS == ("V10", "C10")
+
+
+def test_per_condition_tables_derive_from_the_constants():
+    from vprun.compare import figures, table
+    from vprun.experiment import plausibility
+    from vprun.io.adapters import drama2020
+    from vprun.synthetic import spec
+
+    assert spec.PLATE2_Z == {"V0": 0.0, "V10": -0.10, "C0": -0.10, "C10": -0.10}
+    assert spec.FOOT_GROUND_Z_STEP0 == {"V0": 0.0, "V10": -0.10, "C0": 0.0, "C10": -0.10}
+    assert plausibility.PLATE2_DROP_BY_CONDITION == {
+        "V0": 0.0,
+        "V10": -1.0,
+        "C0": -1.0,
+        "C10": -1.0,
+    }
+    assert table.PAIRS == (("V0", -1), ("V10", 0), ("V10", 1), ("C10", 0), ("C10", 1))
+    assert figures._PERTURBED_CONDITIONS == ("V10", "C10") and figures._LEVEL_CONDITIONS == ("V0",)
+    assert drama2020.parse_trial_name("S01_C10_03.c3d") == ("S01", "C10", 3)
+    assert drama2020.parse_trial_name("S01_X10_03.c3d") is None

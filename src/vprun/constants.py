@@ -11,10 +11,12 @@ from types import MappingProxyType
 __all__ = [
     "ANALOG_RATE_HZ",
     "CONDITIONS",
+    "DROP_CONDITIONS",
     "FIT_WINDOWS",
     "GRAVITY_M_PER_S2",
     "LANDMARK_LABELS",
     "LOWERED_PLATE2_Z_M",
+    "PLATE2_LOWERED_CONDITIONS",
     "PLATE_STEP",
     "POINT_RATE_HZ",
     "VP_CONDITIONS",
@@ -55,6 +57,13 @@ PLATE_STEP: MappingProxyType = MappingProxyType({1: -1, 2: 0})
 
 #: Surface height of the lowered plate 2 in V10, C10 and C0 (m); 0 in V0.
 LOWERED_PLATE2_Z_M: float = -0.10
+
+#: Conditions whose plate 2 is lowered by ``LOWERED_PLATE2_Z_M`` (V0: level). In C0 a block on the
+#: lowered plate, under the camouflage sheet, keeps the step itself level.
+PLATE2_LOWERED_CONDITIONS: tuple[str, ...] = ("V10", "C0", "C10")
+
+#: Conditions in which the foot meets a drop at step 0 (plate 2 lowered and no block).
+DROP_CONDITIONS: tuple[str, ...] = ("V10", "C10")
 
 #: Contract marker rate (Hz) and force-plate analog rate (Hz): 4 analog samples per frame.
 POINT_RATE_HZ: float = 250.0

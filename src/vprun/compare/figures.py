@@ -15,7 +15,7 @@ from collections.abc import Sequence
 import numpy as np
 import xarray as xr
 
-from vprun.constants import VP_CONDITIONS
+from vprun.constants import DROP_CONDITIONS, VP_CONDITIONS
 from vprun.plotting import CONDITION_COLOURS, experiment_label, mark_synthetic, plt, step_style
 
 __all__ = ["FIGURES", "make_figure", "EXP_COLOURS", "MODEL_STYLES"]
@@ -23,7 +23,8 @@ __all__ = ["FIGURES", "make_figure", "EXP_COLOURS", "MODEL_STYLES"]
 EXP_COLOURS = {c: CONDITION_COLOURS[c] for c in VP_CONDITIONS}
 #: step -> (colour, line style): as the simulation figures (bluish green -1, black 0, orange dashed 1)
 MODEL_STYLES = {s: step_style(s)[:2] for s in (-1, 0, 1)}
-_LEVEL_CONDITIONS, _PERTURBED_CONDITIONS = ("V0",), ("V10", "C10")
+_PERTURBED_CONDITIONS = tuple(c for c in VP_CONDITIONS if c in DROP_CONDITIONS)
+_LEVEL_CONDITIONS = tuple(c for c in VP_CONDITIONS if c not in DROP_CONDITIONS)
 _LEVEL_STEPS, _PERTURBED_STEPS = (-1,), (0, 1)
 
 _LABELS = {

@@ -28,6 +28,7 @@ import xarray as xr
 
 from vprun.compare.curves import EXPERIMENT_STEP, model_curves, select_dz
 from vprun.compare.paper import PAPER_VALUES
+from vprun.constants import DROP_CONDITIONS, VP_CONDITIONS
 
 __all__ = [
     "PAIRS",
@@ -41,7 +42,11 @@ __all__ = [
 ]
 
 #: (experimental condition, simulated step) rows: level running, then the perturbed step
-PAIRS: tuple[tuple[str, int], ...] = (("V0", -1), ("V10", 0), ("V10", 1), ("C10", 0), ("C10", 1))
+#: (V0 with step -1; V10 and C10, the drop conditions, with steps 0 and 1)
+PAIRS: tuple[tuple[str, int], ...] = (
+    *((c, -1) for c in VP_CONDITIONS if c not in DROP_CONDITIONS),
+    *((c, s) for c in DROP_CONDITIONS for s in (0, 1)),
+)
 
 #: quantity -> (unit, description, decimals in the Markdown table)
 QUANTITIES: dict[str, tuple[str, str, int]] = {

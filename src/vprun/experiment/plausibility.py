@@ -49,7 +49,9 @@ _MODE_SIGN = {"reaction": 1, "action": -1}
 #: Plate-2 surface height relative to plate 1 by condition, in units of the configured step-down
 #: height (data contract §5 and the paper: V0 level; V10 and C10 lowered; C0 lowered too, with a
 #: block on it under the sheet that makes the step itself level).
-PLATE2_DROP_BY_CONDITION = {"V0": 0.0, "V10": -1.0, "C10": -1.0, "C0": -1.0}
+PLATE2_DROP_BY_CONDITION = {
+    c: -1.0 if c in constants.PLATE2_LOWERED_CONDITIONS else 0.0 for c in constants.CONDITIONS
+}
 
 
 @dataclass(frozen=True)

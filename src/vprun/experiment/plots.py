@@ -12,8 +12,7 @@ from matplotlib.colors import LinearSegmentedColormap
 from vprun.constants import GRAVITY_M_PER_S2
 from vprun.experiment.stance_analysis import AnalysisSettings, fit_window
 from vprun.experiment.subject import trial_steps
-from vprun.plotting import CONDITION_COLOURS as _PALETTE_CONDITIONS
-from vprun.plotting import plt
+from vprun.plotting import CONDITION_COLOURS, plt
 
 __all__ = [
     "representative_trial",
@@ -22,11 +21,6 @@ __all__ = [
     "plot_mean_grf",
     "CONDITION_COLOURS",
 ]
-
-#: one colour per condition, from the project palette (vprun.plotting)
-CONDITION_COLOURS = dict(_PALETTE_CONDITIONS)
-#: Paper figure 3: GRF vectors from black (touch-down) to the condition colour (take-off).
-VECTOR_COLOURS = dict(_PALETTE_CONDITIONS)
 
 
 def representative_trial(stances: pd.DataFrame, /, *, condition: str, step: int = 0) -> pd.Series:
@@ -94,7 +88,7 @@ def plot_grf_vectors(
         keep = fit_window(st, dropped=settings.drop_fraction)
         # black at touch-down to the condition colour at take-off, as in the paper
         cmap = LinearSegmentedColormap.from_list(
-            cond, ["black", VECTOR_COLOURS.get(cond, "tab:blue")]
+            cond, ["black", CONDITION_COLOURS.get(cond, "tab:blue")]
         )
         colours = cmap(np.linspace(0.0, 1.0, st.time_s.size))
         for k in range(0, st.time_s.size, every):

@@ -39,9 +39,14 @@ SCALES: dict[str, tuple[int, dict[str, int]]] = {
     "small": (3, {"V0": 4, "V10": 4, "C0": 3, "C10": 3}),
 }
 #: Height of plate 2's surface (m): lowered 100 mm for V10, C10 and, under the block, C0.
-PLATE2_Z: dict[str, float] = {"V0": 0.0, "V10": -0.1, "C0": -0.1, "C10": -0.1}
+PLATE2_Z: dict[str, float] = {
+    c: constants.LOWERED_PLATE2_Z_M if c in constants.PLATE2_LOWERED_CONDITIONS else 0.0
+    for c in CONDITIONS
+}
 #: Height of the surface the foot meets at step 0 (m): C0 has the block on the lowered plate.
-FOOT_GROUND_Z_STEP0: dict[str, float] = {"V0": 0.0, "V10": -0.1, "C0": 0.0, "C10": -0.1}
+FOOT_GROUND_Z_STEP0: dict[str, float] = {
+    c: constants.LOWERED_PLATE2_Z_M if c in constants.DROP_CONDITIONS else 0.0 for c in CONDITIONS
+}
 
 # Means (m) of the subject-level VP around Table 1 (90 % fit window). C0 is not in
 # the table: its step -1 is like C10's (the subject does not know which comes),

@@ -44,7 +44,9 @@ SUBJECT_COLUMNS = ("subject", "mass_kg", "height_m", "leg_length_m")
 TRIAL_COLUMNS = ("subject", "condition", "trial", "file")
 
 # \Z, not $: "$" also matches before a final newline, and "S01_V0_01.c3d\n" is no trial.
-_TRIAL_RE = re.compile(r"^(S\d{2})_(V0|V10|C0|C10)_(\d{1,3})\.c3d\Z", re.IGNORECASE)
+_TRIAL_RE = re.compile(
+    rf"^(S\d{{2}})_({'|'.join(map(re.escape, CONDITIONS))})_(\d{{1,3}})\.c3d\Z", re.IGNORECASE
+)
 _DOC_SUFFIXES = frozenset({".pdf", ".txt", ".md", ".rst", ".html", ".htm"})
 _DOC_STEMS = ("readme", "license", "licence")
 
