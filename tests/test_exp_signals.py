@@ -7,7 +7,7 @@ import pytest
 
 from vprun.experiment.errors import TrialUnusableError
 from vprun.experiment.signals import fill_gaps, low_pass, true_runs
-from vprun.experiment.stance import check_plate_channels, stance_phase
+from vprun.experiment.stance import check_live_channel, check_plate_channels, stance_phase
 
 FS = 1000.0
 
@@ -126,3 +126,17 @@ def test_plate_channel_checks():
         bad[k, 10] = np.nan
         with pytest.raises(TrialUnusableError, match=f"{name} has non-finite"):
             check_plate_channels(bad, saturation_run=5)
+
+
+def test_live_channel_check_is_one_for_both_sign_conventions():
+    # a dead channel stuck at -7 N (load on the plate) and at +7 N (reaction) read the same
+    for value in (-7.0, 7.0):
+        with pytest.raises(
+            TrialUnusableError, match=r"plate 2 Fz is constant \(7 N\): dead channel"
+        ):
+            check_live_channel(np.full(50, value), name="Fz", plate=2)
+    check_live_channel(np.array([0.0, 0.0, 0.1]), name="Fz", plate=2)  # one change: live
+    check_live_channel(
+        np.array([0.0, np.nan, 0.0]), name="Fz", plate=2
+    )  # non-finite: not this check
+    check_live_channel(np.array([]), name="Fz", plate=2)

@@ -11,6 +11,7 @@ import numpy as np
 import pandas as pd
 import pytest
 from conftest import copy_project, run_snakemake
+from helpers.agreed_columns import EXCLUDED_TRIALS_COLUMNS, TABLE1_COLUMNS, VP_PER_SUBJECT_COLUMNS
 
 SMALL = "tests/configs/small.yaml"
 TARGETS = [
@@ -38,32 +39,11 @@ def test_outputs_exist_with_the_agreed_columns(built):
     for t in TARGETS:
         assert (built / t).stat().st_size > 0, t
     vp = pd.read_csv(built / "results/exp/vp_per_subject.csv")
-    assert list(vp.columns) == [
-        "subject",
-        "condition",
-        "step",
-        "dataset",
-        "vp_x_m",
-        "vp_z_m",
-        "r2",
-        "n_trials",
-    ]
+    assert list(vp.columns) == VP_PER_SUBJECT_COLUMNS
     ex = pd.read_csv(built / "results/exp/excluded_trials.csv")
-    assert list(ex.columns) == ["subject", "condition", "trial", "file", "reason"]
+    assert list(ex.columns) == EXCLUDED_TRIALS_COLUMNS
     t1 = pd.read_csv(built / "results/tables/table1_vp_statistics.csv")
-    assert list(t1.columns) == [
-        "variable",
-        "unit",
-        "step",
-        "condition",
-        "mean",
-        "sd",
-        "n",
-        "p_value",
-        "F",
-        "eta2_g",
-        "superscript",
-    ]
+    assert list(t1.columns) == TABLE1_COLUMNS
     for ext in ("md", "tex"):
         assert (built / f"results/tables/table1_vp_statistics.{ext}").stat().st_size > 500
     nc = sorted((built / "results/exp/preprocessed").glob("*.nc"))

@@ -13,6 +13,7 @@ import pandas as pd
 import pytest
 import yaml
 from conftest import ROOT
+from helpers.agreed_columns import TABLE1_COLUMNS
 
 EXPECTED = ROOT / "tests" / "expected"
 
@@ -61,19 +62,7 @@ def truth(small_build) -> pd.DataFrame:
 
 
 def test_table1_has_the_issue_columns(table1):
-    assert list(table1.columns) == [
-        "variable",
-        "unit",
-        "step",
-        "condition",
-        "mean",
-        "sd",
-        "n",
-        "p_value",
-        "F",
-        "eta2_g",
-        "superscript",
-    ]
+    assert list(table1.columns) == TABLE1_COLUMNS
 
 
 @pytest.mark.parametrize("row", _table1_expectations()["rows"], ids=lambda r: r["variable"])

@@ -9,7 +9,7 @@ import numpy as np
 from vprun.experiment.errors import TrialUnusableError
 from vprun.experiment.signals import true_runs
 
-__all__ = ["Stance", "stance_phase", "check_plate_channels"]
+__all__ = ["Stance", "stance_phase", "check_live_channel", "check_plate_channels"]
 
 
 @dataclass(frozen=True)
@@ -80,6 +80,31 @@ def stance_phase(
     return Stance(start=a, stop=b - 1)
 
 
+def check_live_channel(channel, /, *, name: str, plate: int | str = "?") -> None:
+    """Reject a force channel whose finite samples never change: it carries no signal.
+
+    Parameters
+    ----------
+    channel : array_like (n,)
+        One force channel (N), in either sign convention.
+    name : str
+        Channel name for the message (``Fx``, ``Fy``, ``Fz``).
+    plate : int or str
+        Plate number for the message.
+
+    Raises
+    ------
+    TrialUnusableError
+        ``check="dead_channel"``: "plate k Fz is constant (0 N): dead channel".
+    """
+    ch = np.asarray(channel, dtype=float)
+    if ch.size and np.all(np.isfinite(ch)) and np.ptp(ch) == 0.0:
+        raise TrialUnusableError(
+            f"plate {plate} {name} is constant ({abs(ch[0]):g} N): dead channel",
+            check="dead_channel",
+        )
+
+
 def check_plate_channels(grf, /, *, saturation_run: int, plate: int | str = "?") -> None:
     """Reject dead (constant) or saturated force channels of one plate.
 
@@ -112,11 +137,7 @@ def check_plate_channels(grf, /, *, saturation_run: int, plate: int | str = "?")
             raise TrialUnusableError(f"plate {plate} {name} has non-finite samples")
     for k, name in enumerate(("Fx", "Fy", "Fz")):
         ch = g[k]
-        if np.ptp(ch) == 0.0:
-            raise TrialUnusableError(
-                f"plate {plate} {name} is constant ({ch[0]:g} N): dead channel",
-                check="dead_channel",
-            )
+        check_live_channel(ch, name=name, plate=plate)
         for extreme in (ch.max(), ch.min()):
             if extreme == 0.0:
                 continue

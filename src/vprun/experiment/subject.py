@@ -92,6 +92,108 @@ _RAW_META = {
 }
 
 
+#: Per (condition, trial, step) variables: name -> (dtype, padding fill, attributes).
+_STEP_VARS: dict[str, tuple[type, object, dict]] = {
+    "n_samples": (
+        np.int32,
+        0,
+        {"units": "1", "long_name": "analog samples in stance (0 for padding)"},
+    ),
+    "plate_surface_z_m": (float, np.nan, {"units": "m", "long_name": "plate surface height"}),
+    "stance_leg_length_m": (
+        float,
+        np.nan,
+        {"units": "m", "long_name": "mean LMAL-GTR distance of the stance leg"},
+    ),
+    "stance_leg": (object, "", {"long_name": "side of the stance leg (R/L; empty for padding)"}),
+    "grf_sign": (
+        np.int8,
+        0,
+        {
+            "units": "1",
+            "long_name": "sign applied to the lab-frame force of the step's plate as the file "
+            "stores it: +1 reaction on the subject, -1 load on the plate (preprocess.grf_sign); "
+            "0 for padding",
+        },
+    ),
+}
+#: Per (condition, trial) variables: name -> (dtype, padding fill, attributes).
+_TRIAL_VARS: dict[str, tuple[type, object, dict]] = {
+    "source_file": (object, "", {"long_name": "C3D file (empty for padding)"}),
+    "mass_kg": (float, np.nan, {"units": "kg", "long_name": "body mass (subjects.csv)"}),
+    "leg_length_m": (
+        float,
+        np.nan,
+        {"units": "m", "long_name": "static leg length (subjects.csv)"},
+    ),
+    "gap_samples_filled": (
+        np.int32,
+        0,
+        {"units": "1", "long_name": "marker coordinate samples filled by interpolation"},
+    ),
+    "mirrored": (
+        np.int8,
+        0,
+        {
+            "units": "1",
+            "long_name": "1 if the runner went in -X and the trial was turned 180 degrees "
+            "about the vertical axis into the contract frame",
+        },
+    ),
+    "marker_cutoff_hz": (
+        float,
+        np.nan,
+        {"units": "Hz", "long_name": "marker low-pass cut-off applied"},
+    ),
+    "force_cutoff_hz": (
+        float,
+        np.nan,
+        {"units": "Hz", "long_name": "force and CoP low-pass cut-off applied"},
+    ),
+    "c7_height_ratio": (
+        float,
+        np.nan,
+        {"units": "1", "long_name": "median C7 height above the feet / subject height"},
+    ),
+    "preprocess_notes": (
+        object,
+        "",
+        {"long_name": "corrections made while preprocessing the trial"},
+    ),
+}
+
+
+def _trial_values(meta: dict, tr: TrialSeries) -> dict:
+    """The :data:`_TRIAL_VARS` of one trial, from its sheet record and its series."""
+    return {
+        "source_file": str(meta["file"]),
+        "mass_kg": meta["mass_kg"],
+        "leg_length_m": meta["leg_length_m"],
+        "gap_samples_filled": tr.n_gap_samples_filled,
+        "mirrored": tr.mirrored,
+        "marker_cutoff_hz": tr.marker_cutoff_hz,
+        "force_cutoff_hz": tr.force_cutoff_hz,
+        "c7_height_ratio": tr.c7_height_ratio,
+        "preprocess_notes": "; ".join(tr.notes),
+    }
+
+
+def _step_values(st: StepSeries, *, grf_sign: int) -> dict:
+    """The :data:`_STEP_VARS` of one stance."""
+    return {
+        "n_samples": st.time_s.size,
+        "plate_surface_z_m": st.plate_surface_z_m,
+        "stance_leg_length_m": st.stance_leg_length_m,
+        "stance_leg": st.stance_leg,
+        "grf_sign": grf_sign,
+    }
+
+
+def _stored(values: np.ndarray) -> np.ndarray:
+    """Strings as fixed-width text for NetCDF; other arrays as they are."""
+    return values.astype(str) if values.dtype == object else values
+
+
 def _read_error_types() -> tuple[type[BaseException], ...]:
     try:
         from vprun.io.c3d import TrialFileError
@@ -248,44 +350,23 @@ def pack_subject(kept, /, *, subject: str, settings: PreprocessSettings) -> xr.D
 
     norm = {k: np.full((*per_step, n_phase), np.nan) for k in _NORMALISED_META}
     raw = {k: np.full((*per_step, n_sample), np.nan) for k in _RAW_META}
-    n_samples = np.zeros(per_step, dtype=np.int32)
-    plate_z = np.full(per_step, np.nan)
-    leg_len = np.full(per_step, np.nan)
-    leg_side = np.full(per_step, "", dtype=object)
-    grf_sign = np.zeros(per_step, dtype=np.int8)
+    by_trial = {k: np.full(per_trial, fill, dtype=dt) for k, (dt, fill, _) in _TRIAL_VARS.items()}
+    by_step = {k: np.full(per_step, fill, dtype=dt) for k, (dt, fill, _) in _STEP_VARS.items()}
     present = np.zeros(per_trial, dtype=np.int8)
-    source_file = np.full(per_trial, "", dtype=object)
-    notes = np.full(per_trial, "", dtype=object)
-    mass = np.full(per_trial, np.nan)
-    leg_static = np.full(per_trial, np.nan)
-    gaps = np.zeros(per_trial, dtype=np.int32)
-    mirrored = np.zeros(per_trial, dtype=np.int8)
-    marker_cut = np.full(per_trial, np.nan)
-    force_cut = np.full(per_trial, np.nan)
-    c7_ratio = np.full(per_trial, np.nan)
     for m, tr in kept:
         i, t = slots[(str(m["condition"]), int(m["trial"]))]
         present[i, t] = 1
-        source_file[i, t] = str(m["file"])
-        notes[i, t] = "; ".join(tr.notes)
-        mass[i, t] = m["mass_kg"]
-        leg_static[i, t] = m["leg_length_m"]
-        gaps[i, t] = tr.n_gap_samples_filled
-        mirrored[i, t] = tr.mirrored
-        marker_cut[i, t] = tr.marker_cutoff_hz
-        force_cut[i, t] = tr.force_cutoff_hz
-        c7_ratio[i, t] = tr.c7_height_ratio
-        grf_sign[i, t] = np.asarray(tr.grf_sign, dtype=np.int8).reshape(len(steps))
+        for k, value in _trial_values(m, tr).items():
+            by_trial[k][i, t] = value
+        signs = np.asarray(tr.grf_sign, dtype=np.int8).reshape(len(steps))
         for j, st in enumerate(tr.steps):
             n = st.time_s.size
-            n_samples[i, t, j] = n
+            for k, value in _step_values(st, grf_sign=signs[j]).items():
+                by_step[k][i, t, j] = value
             for k in _RAW_META:
                 raw[k][i, t, j, :n] = getattr(st, k)
             for k in _NORMALISED_META:
                 norm[k][i, t, j] = st.normalised[k]
-            plate_z[i, t, j] = st.plate_surface_z_m
-            leg_len[i, t, j] = st.stance_leg_length_m
-            leg_side[i, t, j] = st.stance_leg
     dims_trial = ("condition", "trial")
     dims_step = (*dims_trial, "step")
     data = {
@@ -312,85 +393,10 @@ def pack_subject(kept, /, *, subject: str, settings: PreprocessSettings) -> xr.D
             present.sum(axis=1).astype(np.int32),
             {"units": "1", "long_name": "preprocessed trials of the condition"},
         ),
-        "n_samples": (
-            dims_step,
-            n_samples,
-            {"units": "1", "long_name": "analog samples in stance (0 for padding)"},
-        ),
-        "plate_surface_z_m": (
-            dims_step,
-            plate_z,
-            {"units": "m", "long_name": "plate surface height"},
-        ),
-        "stance_leg_length_m": (
-            dims_step,
-            leg_len,
-            {"units": "m", "long_name": "mean LMAL-GTR distance of the stance leg"},
-        ),
-        "stance_leg": (
-            dims_step,
-            leg_side.astype(str),
-            {"long_name": "side of the stance leg (R/L; empty for padding)"},
-        ),
-        "source_file": (
-            dims_trial,
-            source_file.astype(str),
-            {"long_name": "C3D file (empty for padding)"},
-        ),
-        "mass_kg": (
-            dims_trial,
-            mass,
-            {"units": "kg", "long_name": "body mass (subjects.csv)"},
-        ),
-        "leg_length_m": (
-            dims_trial,
-            leg_static,
-            {"units": "m", "long_name": "static leg length (subjects.csv)"},
-        ),
-        "gap_samples_filled": (
-            dims_trial,
-            gaps,
-            {"units": "1", "long_name": "marker coordinate samples filled by interpolation"},
-        ),
-        "grf_sign": (
-            dims_step,
-            grf_sign,
-            {
-                "units": "1",
-                "long_name": "sign applied to the lab-frame force of the step's plate as the file "
-                "stores it: +1 reaction on the subject, -1 load on the plate (preprocess.grf_sign); "
-                "0 for padding",
-            },
-        ),
-        "mirrored": (
-            dims_trial,
-            mirrored,
-            {
-                "units": "1",
-                "long_name": "1 if the runner went in -X and the trial was turned 180 degrees "
-                "about the vertical axis into the contract frame",
-            },
-        ),
-        "marker_cutoff_hz": (
-            dims_trial,
-            marker_cut,
-            {"units": "Hz", "long_name": "marker low-pass cut-off applied"},
-        ),
-        "force_cutoff_hz": (
-            dims_trial,
-            force_cut,
-            {"units": "Hz", "long_name": "force and CoP low-pass cut-off applied"},
-        ),
-        "c7_height_ratio": (
-            dims_trial,
-            c7_ratio,
-            {"units": "1", "long_name": "median C7 height above the feet / subject height"},
-        ),
-        "preprocess_notes": (
-            dims_trial,
-            notes.astype(str),
-            {"long_name": "corrections made while preprocessing the trial"},
-        ),
+    }
+    data |= {k: (dims_step, _stored(by_step[k]), attrs) for k, (_, _, attrs) in _STEP_VARS.items()}
+    data |= {
+        k: (dims_trial, _stored(by_trial[k]), attrs) for k, (_, _, attrs) in _TRIAL_VARS.items()
     }
     coords = {
         "condition": (

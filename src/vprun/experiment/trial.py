@@ -35,7 +35,12 @@ from vprun.experiment.plausibility import (
     running_direction,
 )
 from vprun.experiment.signals import fill_gaps, low_pass
-from vprun.experiment.stance import Stance, check_plate_channels, stance_phase
+from vprun.experiment.stance import (
+    Stance,
+    check_live_channel,
+    check_plate_channels,
+    stance_phase,
+)
 
 __all__ = [
     "PreprocessSettings",
@@ -267,12 +272,8 @@ def signed_grf(
         reader_sign = -np.ones(len(plates))
     out, signs = np.empty_like(grf), []
     for k, plate in enumerate(plates):
-        fz = grf[k, 2]
-        if fz.size and np.all(np.isfinite(fz)) and np.ptp(fz) == 0.0:
-            raise TrialUnusableError(
-                f"plate {plate} Fz is constant ({abs(fz[0]):g} N): dead channel",
-                check="dead_channel",
-            )
+        # a dead Fz first: the sign decision would call it "no load" instead
+        check_live_channel(grf[k, 2], name="Fz", plate=plate)
         if reader_sign[k] == 0:
             why = (
                 str(ds["grf_sign_reason"].values[k])
