@@ -13,7 +13,7 @@ import pandas as pd
 import pytest
 import yaml
 from conftest import ROOT
-from helpers.agreed_columns import TABLE1_COLUMNS
+from helpers.agreed_columns import TABLE1_COLUMNS, VP_PER_SUBJECT_COLUMNS
 
 EXPECTED = ROOT / "tests" / "expected"
 
@@ -150,21 +150,12 @@ def test_table1_means_and_sd_recomputed_from_the_per_subject_table(small_build, 
 def test_vp_per_subject_feeds_table1(small_build, table1):
     """Table 1's VP rows are the across-subject statistics of results/exp/vp_per_subject.csv (m → cm)."""
     vp = pd.read_csv(small_build / "results" / "exp" / "vp_per_subject.csv")
-    assert list(vp.columns) == [
-        "subject",
-        "condition",
-        "step",
-        "dataset",
-        "vp_x_m",
-        "vp_z_m",
-        "r2",
-        "n_trials",
-    ]
-    for (cond, step, dataset), grp in vp[vp["condition"] != "C0"].groupby(
+    assert list(vp.columns) == VP_PER_SUBJECT_COLUMNS
+    for (cond, step, window), grp in vp[vp["condition"] != "C0"].groupby(
         ["condition", "step", "dataset"]
     ):
         row = table1[
-            (table1["variable"] == f"vp_z_{dataset}")
+            (table1["variable"] == f"vp_z_{window}")
             & (table1["step"] == step)
             & (table1["condition"] == cond)
         ]
