@@ -60,7 +60,7 @@ synthetic:
   plate_moment_noise_nm: 0.2
   # Standard deviation of marker jitter (m); the jitter leaves the Winter CoM of the markers unchanged.
   marker_noise_m: 0.0002
-  # Target R^2 of the 90 % dataset that sets the GRF-direction scatter (each subject draws a value within
+  # Target R^2 of the 90 % fit window that sets the GRF-direction scatter (each subject draws a value within
   # +-0.02 of it); the R^2 of docs/data-contract.md §6 of the noise-free lines comes out ~0.01-0.03 lower. 1.0 = no scatter.
   r2_90_target: 0.90
   # Peak of the impact transient in the first 5 % of stance (body weights); 0 = no impact.
@@ -81,7 +81,7 @@ preprocess:
   # Marker cut-off (Hz). ~10-15 Hz keeps running kinematics (Winter 2009) and removes marker jitter.
   marker_cutoff_hz: 12.0
   # Force (and CoP) cut-off (Hz). The touch-down impact transient carries content up to ~200 Hz, and it
-  # is what the 100 % dataset shows (the paper's R^2 of the 100 % dataset is below that of the 90 %);
+  # is what the 100 % fit window shows (the paper's R^2 of the 100 % fit window is below that of the 90 %);
   # forces are not differentiated, so the filter only needs to remove plate noise near the 500 Hz
   # Nyquist frequency. 50 Hz, common for gait kinetics, smears the impact into the 90 % window.
   force_cutoff_hz: 300.0
@@ -160,7 +160,7 @@ analysis:
   n_normalised: 101
   # Stance instants per trial in the R^2 sums (the paper's N_% = 100).
   r2_instants: 100
-  # Fraction of stance dropped at the start for the 90 % dataset.
+  # Fraction of stance dropped at the start for the 90 % fit window.
   drop_fraction: 0.10
   # Conditions that enter the statistics (C0 is read and counted but has no VP).
   stats_conditions: [V0, V10, C10]
