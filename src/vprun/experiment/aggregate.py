@@ -59,8 +59,11 @@ def trial_counts(
     return out.sort_values(["subject", "condition"], kind="stable").reset_index(drop=True)
 
 
-def mean_grf_curves(datasets: Sequence[xr.Dataset], /, *, conditions: Sequence[str], step: int = 0):
+def mean_grf_curves(subjects: Sequence[xr.Dataset], /, *, conditions: Sequence[str], step: int = 0):
     """Per-subject mean normalised GRF [x, z] (BW) of one step per condition.
+
+    ``subjects``: preprocessed subjects (``results/exp/preprocessed/{subject}.nc``); padding slots
+    (``trial_present`` 0) are left out.
 
     Returns
     -------
@@ -69,7 +72,7 @@ def mean_grf_curves(datasets: Sequence[xr.Dataset], /, *, conditions: Sequence[s
     """
     phase = None
     curves: dict[str, list] = {c: [] for c in conditions}
-    for ds in datasets:
+    for ds in subjects:
         if int(ds["trial_present"].sum()) == 0:
             continue
         phase = ds["phase"].values
