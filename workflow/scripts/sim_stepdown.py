@@ -12,11 +12,11 @@ from vprun.settings import (
     TerrainSettings,
 )
 from vprun.tslip.datasets import (
-    base_gait_from_dataset,
     drop_controller,
     fall_limits,
+    pack_stepdown,
     solver_settings,
-    stepdown_dataset,
+    unpack_base_gait,
 )
 from vprun.tslip.stepdown import simulate_stepdown
 
@@ -28,7 +28,7 @@ with script_logging(snakemake.log[0]) as log:
     terrain = TerrainSettings.from_config(sim["terrain"])
     dz = float(snakemake.params.dz)
     with xr.open_dataset(snakemake.input.base) as ds:
-        base = base_gait_from_dataset(ds.load(), model)
+        base = unpack_base_gait(ds.load(), model)
     run = simulate_stepdown(
         base,
         dz=dz,
@@ -41,7 +41,7 @@ with script_logging(snakemake.log[0]) as log:
     )
     log.info("dz %+.2f m: %s %s (step %s)", dz, run.status, run.reason, run.failed_step)
     write_netcdf(
-        stepdown_dataset(run, base, model, stepdown),
+        pack_stepdown(run, base, model, stepdown),
         snakemake.output.nc,
         provenance=netcdf_provenance(sim),
     )

@@ -10,10 +10,9 @@ import xarray as xr
 from matplotlib.colors import LinearSegmentedColormap
 
 from vprun.constants import GRAVITY_M_PER_S2
-from vprun.experiment.stance_analysis import AnalysisSettings, dataset_window
-from vprun.experiment.subject import steps_from_dataset
-from vprun.plotting import CONDITION_COLOURS as _PALETTE_CONDITIONS
-from vprun.plotting import plt
+from vprun.experiment.stance_analysis import AnalysisSettings, fit_window
+from vprun.experiment.subject import trial_steps
+from vprun.plotting import CONDITION_COLOURS, plt
 
 __all__ = [
     "representative_trial",
@@ -22,11 +21,6 @@ __all__ = [
     "plot_mean_grf",
     "CONDITION_COLOURS",
 ]
-
-#: one colour per condition, from the project palette (vprun.plotting)
-CONDITION_COLOURS = dict(_PALETTE_CONDITIONS)
-#: Paper figure 3: GRF vectors from black (touch-down) to the condition colour (take-off).
-VECTOR_COLOURS = dict(_PALETTE_CONDITIONS)
 
 
 def representative_trial(stances: pd.DataFrame, /, *, condition: str, step: int = 0) -> pd.Series:
@@ -70,7 +64,7 @@ def plot_grf_vectors(
 
     Parameters
     ----------
-    examples : sequence of (condition, subject dataset, trial index, stance row)
+    examples : sequence of (condition, subject dataset, trial number, stance row)
         A condition without a usable trial has ``None`` for the other three: its panel says "no trials".
     settings : AnalysisSettings
         ``drop_fraction`` marks the dashed first part of stance.
@@ -82,18 +76,19 @@ def plot_grf_vectors(
     fig, axes = plt.subplots(
         1, len(examples), figsize=(4.2 * len(examples), 5.0), sharey=True, squeeze=False
     )
-    for ax, (cond, ds, index, row) in zip(axes[0], examples, strict=True):
+    for ax, (cond, ds, trial, row) in zip(axes[0], examples, strict=True):
         if ds is None:
             ax.set_title(f"{cond}, step 0")
             _no_trials(ax, f"no trials with a VP\nfor {cond}")
             ax.set_xlabel("x relative to CoM [cm]")
             continue
-        st = next(s for s in steps_from_dataset(ds, index) if s.step == int(row["step"]))
-        weight = float(ds["mass_kg"].values[index]) * GRAVITY_M_PER_S2
-        keep = dataset_window(st, dropped=settings.drop_fraction)
+        steps = trial_steps(ds, condition=cond, trial=int(trial))
+        st = next(s for s in steps if s.step == int(row["step"]))
+        weight = float(ds["mass_kg"].sel(condition=cond, trial=int(trial))) * GRAVITY_M_PER_S2
+        keep = fit_window(st, dropped=settings.drop_fraction)
         # black at touch-down to the condition colour at take-off, as in the paper
         cmap = LinearSegmentedColormap.from_list(
-            cond, ["black", VECTOR_COLOURS.get(cond, "tab:blue")]
+            cond, ["black", CONDITION_COLOURS.get(cond, "tab:blue")]
         )
         colours = cmap(np.linspace(0.0, 1.0, st.time_s.size))
         for k in range(0, st.time_s.size, every):
@@ -111,7 +106,7 @@ def plot_grf_vectors(
             mfc="none",
             mec="k",
             mew=2,
-            label="VP (90 % dataset)",
+            label="VP (90 % fit window)",
         )
         ax.plot(0, 0, "+", color="k", ms=10, label="CoM")
         ax.set_title(f"{cond}, step {int(row['step'])}: {row['subject']} trial {int(row['trial'])}")
@@ -182,7 +177,7 @@ def plot_vp_by_condition(vp: pd.DataFrame, /, *, conditions: Sequence[str], step
                         alpha=alpha,
                         ms=7,
                         capsize=3,
-                        label=f"{d} % dataset" if k == 0 else None,
+                        label=f"{d} % fit window" if k == 0 else None,
                     )
         ax.set_xticks(range(len(conditions)), conditions)
         ax.set_ylabel(label)

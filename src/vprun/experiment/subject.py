@@ -1,7 +1,7 @@
 """Per-subject stages: preprocessing of all trials into one dataset, and the per-stance analysis.
 
 ``preprocess_subject`` turns the trial-sheet rows of one subject into an
-``xarray.Dataset`` with a ``trial`` dimension (written to
+``xarray.Dataset`` with ``condition`` and ``trial`` dimensions (written to
 ``results/exp/preprocessed/{subject}.nc``) plus a table of excluded trials.
 ``analyse_subject`` reads that dataset back and returns the trial-level
 per-stance table, the per-condition VP/R^2 table and per-condition medians.
@@ -19,7 +19,7 @@ import xarray as xr
 from vprun import constants
 from vprun.experiment.errors import DegenerateLinesError, TrialUnusableError
 from vprun.experiment.stance_analysis import (
-    DATASETS,
+    FIT_WINDOWS,
     AnalysisSettings,
     stance_quantities,
     stance_vp,
@@ -41,12 +41,12 @@ __all__ = [
     "NO_VP_CONDITIONS",
     "VP_CONDITIONS",
     "preprocess_subject",
-    "subject_dataset",
+    "pack_subject",
     "analyse_subject",
-    "steps_from_dataset",
+    "trial_steps",
     "TRIAL_RECORD_COLUMNS",
     "open_preprocessed",
-    "index_conditions",
+    "present_trials",
 ]
 
 log = logging.getLogger("vprun")
@@ -92,6 +92,108 @@ _RAW_META = {
 }
 
 
+#: Per (condition, trial, step) variables: name -> (dtype, padding fill, attributes).
+_STEP_VARS: dict[str, tuple[type, object, dict]] = {
+    "n_samples": (
+        np.int32,
+        0,
+        {"units": "1", "long_name": "analog samples in stance (0 for padding)"},
+    ),
+    "plate_surface_z_m": (float, np.nan, {"units": "m", "long_name": "plate surface height"}),
+    "stance_leg_length_m": (
+        float,
+        np.nan,
+        {"units": "m", "long_name": "mean LMAL-GTR distance of the stance leg"},
+    ),
+    "stance_leg": (object, "", {"long_name": "side of the stance leg (R/L; empty for padding)"}),
+    "grf_sign": (
+        np.int8,
+        0,
+        {
+            "units": "1",
+            "long_name": "sign applied to the lab-frame force of the step's plate as the file "
+            "stores it: +1 reaction on the subject, -1 load on the plate (preprocess.grf_sign); "
+            "0 for padding",
+        },
+    ),
+}
+#: Per (condition, trial) variables: name -> (dtype, padding fill, attributes).
+_TRIAL_VARS: dict[str, tuple[type, object, dict]] = {
+    "source_file": (object, "", {"long_name": "C3D file (empty for padding)"}),
+    "mass_kg": (float, np.nan, {"units": "kg", "long_name": "body mass (subjects.csv)"}),
+    "leg_length_m": (
+        float,
+        np.nan,
+        {"units": "m", "long_name": "static leg length (subjects.csv)"},
+    ),
+    "gap_samples_filled": (
+        np.int32,
+        0,
+        {"units": "1", "long_name": "marker coordinate samples filled by interpolation"},
+    ),
+    "mirrored": (
+        np.int8,
+        0,
+        {
+            "units": "1",
+            "long_name": "1 if the runner went in -X and the trial was turned 180 degrees "
+            "about the vertical axis into the contract frame",
+        },
+    ),
+    "marker_cutoff_hz": (
+        float,
+        np.nan,
+        {"units": "Hz", "long_name": "marker low-pass cut-off applied"},
+    ),
+    "force_cutoff_hz": (
+        float,
+        np.nan,
+        {"units": "Hz", "long_name": "force and CoP low-pass cut-off applied"},
+    ),
+    "c7_height_ratio": (
+        float,
+        np.nan,
+        {"units": "1", "long_name": "median C7 height above the feet / subject height"},
+    ),
+    "preprocess_notes": (
+        object,
+        "",
+        {"long_name": "corrections made while preprocessing the trial"},
+    ),
+}
+
+
+def _trial_values(meta: dict, tr: TrialSeries) -> dict:
+    """The :data:`_TRIAL_VARS` of one trial, from its sheet record and its series."""
+    return {
+        "source_file": str(meta["file"]),
+        "mass_kg": meta["mass_kg"],
+        "leg_length_m": meta["leg_length_m"],
+        "gap_samples_filled": tr.n_gap_samples_filled,
+        "mirrored": tr.mirrored,
+        "marker_cutoff_hz": tr.marker_cutoff_hz,
+        "force_cutoff_hz": tr.force_cutoff_hz,
+        "c7_height_ratio": tr.c7_height_ratio,
+        "preprocess_notes": "; ".join(tr.notes),
+    }
+
+
+def _step_values(st: StepSeries, *, grf_sign: int) -> dict:
+    """The :data:`_STEP_VARS` of one stance."""
+    return {
+        "n_samples": st.time_s.size,
+        "plate_surface_z_m": st.plate_surface_z_m,
+        "stance_leg_length_m": st.stance_leg_length_m,
+        "stance_leg": st.stance_leg,
+        "grf_sign": grf_sign,
+    }
+
+
+def _stored(values: np.ndarray) -> np.ndarray:
+    """Strings as fixed-width text for NetCDF; other arrays as they are."""
+    return values.astype(str) if values.dtype == object else values
+
+
 def _read_error_types() -> tuple[type[BaseException], ...]:
     try:
         from vprun.io.c3d import TrialFileError
@@ -121,7 +223,7 @@ def preprocess_subject(
     Returns
     -------
     dataset : xarray.Dataset
-        See :func:`subject_dataset`.
+        See :func:`pack_subject`.
     excluded : pandas.DataFrame
         ``subject, condition, trial, file, reason`` of every unusable trial. Any exception
         while one trial is read or preprocessed ends here (containment, issue 13): a
@@ -189,7 +291,7 @@ def preprocess_subject(
                 series,
             )
         )
-    return subject_dataset(kept, subject=str(subjects[0]), settings=settings), pd.DataFrame(
+    return pack_subject(kept, subject=str(subjects[0]), settings=settings), pd.DataFrame(
         excluded, columns=EXCLUSION_COLUMNS
     )
 
@@ -206,142 +308,106 @@ def _condition_key(col: pd.Series) -> pd.Series:
     return col
 
 
-def subject_dataset(kept, /, *, subject: str, settings: PreprocessSettings) -> xr.Dataset:
-    """Pack preprocessed trials into one dataset with dimensions trial, step, phase, sample."""
-    n_trial = len(kept)
+def pack_subject(kept, /, *, subject: str, settings: PreprocessSettings) -> xr.Dataset:
+    """Pack preprocessed trials into one dataset with dimensions condition, trial, step, phase, sample.
+
+    ``condition`` (the four contract conditions in table order, then any other condition of the
+    trials) and ``trial`` (the trial numbers of ``trials.csv``, the union over conditions) are
+    dimension coordinates, so that ``xarray.open_dataset(path).sel(condition="V10", trial=2,
+    step=0)`` selects one stance with plain xarray. A (condition, trial) slot without a
+    preprocessed trial is padding: ``trial_present`` is 0 there, floats are NaN, integers 0 and
+    strings empty; ``n_trials`` counts the trials of each condition.
+
+    Parameters
+    ----------
+    kept : sequence of (dict, TrialSeries)
+        Per trial its sheet record (``condition``, ``trial``, ``file``, ``mass_kg``,
+        ``leg_length_m``) and its preprocessed series.
+    subject : str
+    settings : PreprocessSettings
+        ``n_normalised`` sets the ``phase`` grid.
+
+    Raises
+    ------
+    ValueError
+        If two trials share a condition and a trial number.
+    """
+    found = {str(m["condition"]) for m, _ in kept}
+    conditions = [*CONDITION_ORDER, *sorted(found - set(CONDITION_ORDER))]
+    trials = sorted({int(m["trial"]) for m, _ in kept})
+    slots: dict[tuple[str, int], tuple[int, int]] = {}
+    for m, _ in kept:
+        key = (str(m["condition"]), int(m["trial"]))
+        if key in slots:
+            raise ValueError(f"subject {subject}: two trials are {key[0]} trial {key[1]}")
+        slots[key] = (conditions.index(key[0]), trials.index(key[1]))
+    n_cond, n_trial = len(conditions), len(trials)
     n_phase = settings.n_normalised
     n_sample = max([s.time_s.size for _, tr in kept for s in tr.steps], default=1)
     steps = list(STEPS.values())
+    per_trial = (n_cond, n_trial)
+    per_step = (n_cond, n_trial, len(steps))
 
-    def full(shape, fill=np.nan, dtype=float):
-        return np.full(shape, fill, dtype=dtype)
-
-    norm = {k: full((n_trial, 2, n_phase)) for k in _NORMALISED_META}
-    raw = {k: full((n_trial, 2, n_sample)) for k in _RAW_META}
-    n_samples = np.zeros((n_trial, 2), dtype=np.int32)
-    plate_z = full((n_trial, 2))
-    leg_len = full((n_trial, 2))
-    leg_side = np.full((n_trial, 2), "", dtype=object)
-    for i, (_, tr) in enumerate(kept):
+    norm = {k: np.full((*per_step, n_phase), np.nan) for k in _NORMALISED_META}
+    raw = {k: np.full((*per_step, n_sample), np.nan) for k in _RAW_META}
+    by_trial = {k: np.full(per_trial, fill, dtype=dt) for k, (dt, fill, _) in _TRIAL_VARS.items()}
+    by_step = {k: np.full(per_step, fill, dtype=dt) for k, (dt, fill, _) in _STEP_VARS.items()}
+    present = np.zeros(per_trial, dtype=np.int8)
+    for m, tr in kept:
+        i, t = slots[(str(m["condition"]), int(m["trial"]))]
+        present[i, t] = 1
+        for k, value in _trial_values(m, tr).items():
+            by_trial[k][i, t] = value
+        signs = np.asarray(tr.grf_sign, dtype=np.int8).reshape(len(steps))
         for j, st in enumerate(tr.steps):
             n = st.time_s.size
-            n_samples[i, j] = n
+            for k, value in _step_values(st, grf_sign=signs[j]).items():
+                by_step[k][i, t, j] = value
             for k in _RAW_META:
-                raw[k][i, j, :n] = getattr(st, k)
+                raw[k][i, t, j, :n] = getattr(st, k)
             for k in _NORMALISED_META:
-                norm[k][i, j] = st.normalised[k]
-            plate_z[i, j] = st.plate_surface_z_m
-            leg_len[i, j] = st.stance_leg_length_m
-            leg_side[i, j] = st.stance_leg
-    dims3n = ("trial", "step", "phase")
-    dims3r = ("trial", "step", "sample")
+                norm[k][i, t, j] = st.normalised[k]
+    dims_trial = ("condition", "trial")
+    dims_step = (*dims_trial, "step")
     data = {
-        f"norm_{k}": (dims3n, v, {"units": u, "long_name": ln})
+        f"norm_{k}": ((*dims_step, "phase"), norm[k], {"units": u, "long_name": ln})
         for k, (u, ln) in _NORMALISED_META.items()
-        for v in [norm[k]]
     }
     data |= {
-        f"raw_{k}": (dims3r, v, {"units": u, "long_name": ln})
+        f"raw_{k}": ((*dims_step, "sample"), raw[k], {"units": u, "long_name": ln})
         for k, (u, ln) in _RAW_META.items()
-        for v in [raw[k]]
     }
     data |= {
-        "n_samples": (
-            ("trial", "step"),
-            n_samples,
-            {"units": "1", "long_name": "analog samples in stance"},
-        ),
-        "plate_surface_z_m": (
-            ("trial", "step"),
-            plate_z,
-            {"units": "m", "long_name": "plate surface height"},
-        ),
-        "stance_leg_length_m": (
-            ("trial", "step"),
-            leg_len,
-            {"units": "m", "long_name": "mean LMAL-GTR distance of the stance leg"},
-        ),
-        "stance_leg": (
-            ("trial", "step"),
-            leg_side.astype(str),
-            {"long_name": "side of the stance leg (R/L)"},
-        ),
-        "source_file": (
-            ("trial",),
-            np.array([str(m["file"]) for m, _ in kept], dtype=str),
-            {"long_name": "C3D file"},
-        ),
-        "mass_kg": (
-            ("trial",),
-            np.array([m["mass_kg"] for m, _ in kept], dtype=float),
-            {"units": "kg", "long_name": "body mass (subjects.csv)"},
-        ),
-        "leg_length_m": (
-            ("trial",),
-            np.array([m["leg_length_m"] for m, _ in kept], dtype=float),
-            {"units": "m", "long_name": "static leg length (subjects.csv)"},
-        ),
-        "gap_samples_filled": (
-            ("trial",),
-            np.array([tr.n_gap_samples_filled for _, tr in kept], dtype=np.int32),
-            {"units": "1", "long_name": "marker coordinate samples filled by interpolation"},
-        ),
-        "grf_sign": (
-            ("trial", "step"),
-            np.array([tr.grf_sign for _, tr in kept], dtype=np.int8).reshape(n_trial, 2),
+        "trial_present": (
+            dims_trial,
+            present,
             {
                 "units": "1",
-                "long_name": "sign applied to the lab-frame force of the step's plate as the file "
-                "stores it: +1 reaction on the subject, -1 load on the plate (preprocess.grf_sign)",
+                "long_name": "whether a preprocessed trial fills the (condition, trial) slot",
+                "flag_values": np.array([0, 1], dtype=np.int8),
+                "flag_meanings": "padding preprocessed_trial",
             },
         ),
-        "mirrored": (
-            ("trial",),
-            np.array([tr.mirrored for _, tr in kept], dtype=np.int8),
-            {
-                "units": "1",
-                "long_name": "1 if the runner went in -X and the trial was turned 180 degrees "
-                "about the vertical axis into the contract frame",
-            },
+        "n_trials": (
+            ("condition",),
+            present.sum(axis=1).astype(np.int32),
+            {"units": "1", "long_name": "preprocessed trials of the condition"},
         ),
-        "marker_cutoff_hz": (
-            ("trial",),
-            np.array([tr.marker_cutoff_hz for _, tr in kept], dtype=float),
-            {"units": "Hz", "long_name": "marker low-pass cut-off applied"},
-        ),
-        "force_cutoff_hz": (
-            ("trial",),
-            np.array([tr.force_cutoff_hz for _, tr in kept], dtype=float),
-            {"units": "Hz", "long_name": "force and CoP low-pass cut-off applied"},
-        ),
-        "c7_height_ratio": (
-            ("trial",),
-            np.array([tr.c7_height_ratio for _, tr in kept], dtype=float),
-            {"units": "1", "long_name": "median C7 height above the feet / subject height"},
-        ),
-        "preprocess_notes": (
-            ("trial",),
-            np.array(["; ".join(tr.notes) for _, tr in kept], dtype=str),
-            {"long_name": "corrections made while preprocessing the trial"},
-        ),
+    }
+    data |= {k: (dims_step, _stored(by_step[k]), attrs) for k, (_, _, attrs) in _STEP_VARS.items()}
+    data |= {
+        k: (dims_trial, _stored(by_trial[k]), attrs) for k, (_, _, attrs) in _TRIAL_VARS.items()
     }
     coords = {
-        # condition and trial number are coordinates along trial; vprun.experiment.open_preprocessed
-        # indexes condition so that .sel(condition="V10") selects that condition's trials.
         "condition": (
-            ("trial",),
-            np.array([m["condition"] for m, _ in kept], dtype=str),
+            "condition",
+            np.array(conditions, dtype=str),
             {"long_name": "ground condition"},
-        ),
-        "trial_number": (
-            ("trial",),
-            np.array([int(m["trial"]) for m, _ in kept], dtype=np.int32),
-            {"units": "1", "long_name": "trial number within the condition"},
         ),
         "trial": (
             "trial",
-            np.arange(n_trial, dtype=np.int32),
-            {"units": "1", "long_name": "trial index"},
+            np.array(trials, dtype=np.int32),
+            {"units": "1", "long_name": "trial number within the condition (trials.csv)"},
         ),
         "step": (
             "step",
@@ -384,40 +450,56 @@ def subject_dataset(kept, /, *, subject: str, settings: PreprocessSettings) -> x
     return xr.Dataset(data, coords=coords, attrs=attrs)
 
 
-def index_conditions(ds: xr.Dataset, /) -> xr.Dataset:
-    """Index the ``condition`` coordinate (along ``trial``) so that ``ds.sel(condition="V10")`` selects its trials.
+def present_trials(ds: xr.Dataset, /) -> list[tuple[str, int]]:
+    """``(condition, trial number)`` of every preprocessed trial of a subject dataset.
 
-    NetCDF stores only dimension indexes; after :func:`xarray.open_dataset` a subject file has
-    ``condition`` as a plain coordinate, and this restores its index (``step`` is a dimension and
-    selectable as it is: ``ds.sel(step=0)``).
+    In the order of the ``condition`` coordinate, then by trial number; padding slots
+    (``trial_present`` 0) are left out.
     """
-    if "condition" in ds.coords and "condition" not in ds.indexes:
-        return ds.set_xindex("condition")
-    return ds
+    present = ds["trial_present"].values.astype(bool)
+    conditions = [str(c) for c in ds["condition"].values]
+    trials = [int(t) for t in ds["trial"].values]
+    return [(c, trials[t]) for i, c in enumerate(conditions) for t in np.flatnonzero(present[i])]
+
+
+def _slot(ds: xr.Dataset, condition: str, trial: int) -> tuple[int, int]:
+    """Positions of ``(condition, trial)`` along the two dimensions; ValueError for padding."""
+    try:
+        i = ds.indexes["condition"].get_loc(condition)
+        t = ds.indexes["trial"].get_loc(int(trial))
+    except KeyError:
+        raise ValueError(f"the subject dataset has no {condition} trial {trial}") from None
+    if not ds["trial_present"].values[i, t]:
+        raise ValueError(f"the subject dataset has no {condition} trial {trial}")
+    return int(i), int(t)
 
 
 def open_preprocessed(path, /) -> xr.Dataset:
-    """Load a ``results/exp/preprocessed/{subject}.nc`` file, with ``condition`` selectable.
+    """Load a ``results/exp/preprocessed/{subject}.nc`` file into memory.
 
-    Example: ``open_preprocessed("results/exp/preprocessed/S01.nc").sel(condition="V10", step=0)``.
+    The file needs nothing beyond :func:`xarray.open_dataset`: ``condition``, ``trial`` and
+    ``step`` are dimension coordinates, e.g.
+    ``xr.open_dataset("results/exp/preprocessed/S01.nc").sel(condition="V10", step=0)``;
+    this is a thin alias that opens, loads and closes the file.
     """
     with xr.open_dataset(path) as ds:
-        return index_conditions(ds.load())
+        return ds.load()
 
 
-def steps_from_dataset(ds: xr.Dataset, trial: int) -> list[StepSeries]:
-    """Rebuild the two :class:`StepSeries` of trial index ``trial`` from a subject dataset."""
+def trial_steps(ds: xr.Dataset, /, *, condition: str, trial: int) -> list[StepSeries]:
+    """Rebuild the two :class:`StepSeries` of one trial (by condition and trial number)."""
+    i, t = _slot(ds, condition, trial)
     out = []
     for j, step in enumerate(ds["step"].values):
-        n = int(ds["n_samples"].values[trial, j])
-        kw = {k: ds[f"raw_{k}"].values[trial, j, :n] for k in _RAW_META}
+        n = int(ds["n_samples"].values[i, t, j])
+        kw = {k: ds[f"raw_{k}"].values[i, t, j, :n] for k in _RAW_META}
         out.append(
             StepSeries(
                 step=int(step),
-                plate_surface_z_m=float(ds["plate_surface_z_m"].values[trial, j]),
-                stance_leg=str(ds["stance_leg"].values[trial, j]),
-                stance_leg_length_m=float(ds["stance_leg_length_m"].values[trial, j]),
-                normalised={k: ds[f"norm_{k}"].values[trial, j] for k in _NORMALISED_META},
+                plate_surface_z_m=float(ds["plate_surface_z_m"].values[i, t, j]),
+                stance_leg=str(ds["stance_leg"].values[i, t, j]),
+                stance_leg_length_m=float(ds["stance_leg_length_m"].values[i, t, j]),
+                normalised={k: ds[f"norm_{k}"].values[i, t, j] for k in _NORMALISED_META},
                 **kw,
             )
         )
@@ -431,7 +513,7 @@ def analyse_subject(ds: xr.Dataset, /, *, settings: AnalysisSettings):
     -------
     stances : pandas.DataFrame
         One row per trial and step: timing, normalised impulses, speed,
-        duty factor (step 0), CoM height at touch-down, VP of both datasets
+        duty factor (step 0), CoM height at touch-down, VP of both fit windows
         (NaN for C0, with ``vp_status``), trial R^2 and line spread.
     vp : pandas.DataFrame
         ``VP_COLUMNS``: per condition (V0, V10, C10), step and dataset the
@@ -443,17 +525,17 @@ def analyse_subject(ds: xr.Dataset, /, *, settings: AnalysisSettings):
     subject = str(ds.attrs.get("subject", ""))
     rows = []
     angles: dict[tuple, list] = {}
-    for i in range(ds.sizes["trial"]):
-        cond = str(ds["condition"].values[i])
-        steps = steps_from_dataset(ds, i)
+    for cond, trial in present_trials(ds):
+        i, t = _slot(ds, cond, trial)
+        steps = trial_steps(ds, condition=cond, trial=trial)
         base = {
             "subject": subject,
             "condition": cond,
-            "trial": int(ds["trial_number"].values[i]),
-            "file": str(ds["source_file"].values[i]),
-        } | _trial_record(ds, i)
-        mass = float(ds["mass_kg"].values[i])
-        leg = float(ds["leg_length_m"].values[i])
+            "trial": trial,
+            "file": str(ds["source_file"].values[i, t]),
+        } | _trial_record(ds, i, t)
+        mass = float(ds["mass_kg"].values[i, t])
+        leg = float(ds["leg_length_m"].values[i, t])
         speed = float(np.mean(np.concatenate([s.com_vx_m_per_s for s in steps])))
         td = {s.step: s.touchdown_s for s in steps}
         for st in steps:
@@ -468,22 +550,22 @@ def analyse_subject(ds: xr.Dataset, /, *, settings: AnalysisSettings):
                 )
             else:
                 row["vp_status"] = "ok"
-                for dataset in DATASETS:
+                for window in FIT_WINDOWS:
                     try:
                         vp, th_f, th_vp, spread, n_lines = stance_vp(
-                            st, dropped=settings.dropped(dataset), instants=settings.r2_instants
+                            st, dropped=settings.dropped(window), instants=settings.r2_instants
                         )
                     except DegenerateLinesError as exc:
-                        row["vp_status"] = f"no VP for the {dataset} % dataset: {exc}"
+                        row["vp_status"] = f"no VP for the {window} % fit window: {exc}"
                         continue
                     row |= {
-                        f"vp_x_{dataset}_m": vp[0],
-                        f"vp_z_{dataset}_m": vp[1],
-                        f"vp_spread_{dataset}_m": spread,
-                        f"n_lines_{dataset}": n_lines,
-                        f"r2_trial_{dataset}": r_squared(th_f, th_vp),
+                        f"vp_x_{window}_m": vp[0],
+                        f"vp_z_{window}_m": vp[1],
+                        f"vp_spread_{window}_m": spread,
+                        f"n_lines_{window}": n_lines,
+                        f"r2_trial_{window}": r_squared(th_f, th_vp),
                     }
-                    angles.setdefault((cond, st.step, dataset), []).append((th_f, th_vp))
+                    angles.setdefault((cond, st.step, window), []).append((th_f, th_vp))
             rows.append(row)
     stances = pd.DataFrame(rows, columns=_stance_columns())
     vp = _vp_table(stances, angles, subject)
@@ -501,16 +583,16 @@ TRIAL_RECORD_COLUMNS = [
 ]
 
 
-def _trial_record(ds: xr.Dataset, i: int) -> dict:
-    """The per-trial record (``TRIAL_RECORD_COLUMNS``) of trial index ``i``; NaN where a dataset lacks it."""
+def _trial_record(ds: xr.Dataset, i: int, t: int) -> dict:
+    """The per-trial record (``TRIAL_RECORD_COLUMNS``) of the trial at slot ``(i, t)``; NaN where a dataset lacks it."""
     rec = dict.fromkeys(TRIAL_RECORD_COLUMNS, np.nan)
     if "grf_sign" in ds:
         for j, step in enumerate(ds["step"].values):
             plate = next(p for p, st in STEPS.items() if st == int(step))
-            rec[f"grf_sign_plate{plate}"] = int(ds["grf_sign"].values[i, j])
+            rec[f"grf_sign_plate{plate}"] = int(ds["grf_sign"].values[i, t, j])
     for name in ("mirrored", "marker_cutoff_hz", "force_cutoff_hz"):
         if name in ds:
-            value = ds[name].values[i]
+            value = ds[name].values[i, t]
             rec[name] = int(value) if name == "mirrored" else float(value)
     return rec
 
@@ -540,7 +622,7 @@ def _stance_columns() -> list[str]:
         "vp_status",
         *TRIAL_RECORD_COLUMNS,
     ]
-    for d in DATASETS:
+    for d in FIT_WINDOWS:
         cols += [f"vp_x_{d}_m", f"vp_z_{d}_m", f"r2_trial_{d}", f"vp_spread_{d}_m", f"n_lines_{d}"]
     return cols
 
@@ -549,7 +631,7 @@ def _vp_table(stances: pd.DataFrame, angles: dict, subject: str) -> pd.DataFrame
     rows = []
     for cond in VP_CONDITIONS:
         for step in STEPS.values():
-            for d in DATASETS:
+            for d in FIT_WINDOWS:
                 sel = stances[(stances["condition"] == cond) & (stances["step"] == step)]
                 sel = sel[np.isfinite(sel[f"vp_x_{d}_m"].astype(float))]
                 pairs = angles.get((cond, step, d), [])

@@ -23,7 +23,7 @@ if TYPE_CHECKING:
     from vprun.synthetic.steps import Steps
 
 
-#: Stance threshold (N) and dropped fraction of the 90 % dataset used for the truths (docs/data-contract.md §6 defaults).
+#: Stance threshold (N) and dropped fraction of the 90 % fit window used for the truths (docs/data-contract.md §6 defaults).
 STANCE_THRESHOLD_N = 20.0
 DROP_FRACTION = 0.10
 
