@@ -216,8 +216,9 @@ def test_conversion_of_plain_and_zipped_trials(tmp_path):
         assert list(c["parameters"]["POINT"]["LABELS"]["value"]) == list(CONTRACT_MARKERS)
         np.testing.assert_array_equal(c["data"]["points"], written[original]["points"])
         np.testing.assert_array_equal(c["data"]["analogs"], written[original]["analogs"])
-    # nothing outside the dataset folder but the production-hash records (docs/faults.md, integrity)
-    assert sorted(p.name for p in (tmp_path / "results").iterdir()) == [".production", "dataset"]
+    # nothing outside the dataset folder: no debris, and no production records of the temporary
+    # build folder (the workflow's adapt_figshare job records the files once they are in place)
+    assert sorted(p.name for p in (tmp_path / "results").iterdir()) == ["dataset"]
 
 
 @pytest.fixture()

@@ -80,6 +80,15 @@ def test_every_writer_records_the_production_hash(tmp_path):
         )
         assert proc.returncode == 0, proc.stdout + proc.stderr
     assert production_record_path(tmp_path / "elsewhere.txt") is None
+    # a job's temporary build folder (the figshare adapter's results/.dataset.*/build/) is no output
+    write_csv(pd.DataFrame({"x": [1]}), results / ".dataset.abc123" / "build" / "trials.csv")
+    assert production_record_path(results / ".dataset.abc123" / "build" / "trials.csv") is None
+    records = sorted(
+        p.relative_to(results / ".production").as_posix()
+        for p in (results / ".production").rglob("*")
+        if p.is_file()
+    )
+    assert records == ["c.json.sha256", "exp/b.csv.sha256", "tables/a.md.sha256"]
 
 
 def test_the_manifest_refuses_an_edited_file_and_names_it(tmp_path):

@@ -258,13 +258,20 @@ def _results_root(path: Path) -> Path | None:
 
 
 def production_record_path(path: str | os.PathLike[str]) -> Path | None:
-    """Where the production hash of the output ``path`` is recorded (None outside ``results/``)."""
+    """Where the production hash of the output ``path`` is recorded.
+
+    None for a path that is not a workflow output: outside a ``results/`` folder, or inside a
+    hidden (dot) folder of it, where jobs build things before moving them into place (the figshare
+    adapter's ``results/.dataset.*/build/``) and where the records themselves live.
+    """
     final = Path(path)
     root = _results_root(final)
     if root is None:
         return None
-    rel = final.absolute().relative_to(root).as_posix()
-    return root / PRODUCTION_DIR / f"{rel}.sha256"
+    rel = final.absolute().relative_to(root)
+    if any(part.startswith(".") for part in rel.parts[:-1]):
+        return None
+    return root / PRODUCTION_DIR / f"{rel.as_posix()}.sha256"
 
 
 def record_production(path: str | os.PathLike[str], *, digest: str | None = None) -> Path | None:
@@ -273,7 +280,8 @@ def record_production(path: str | os.PathLike[str], *, digest: str | None = None
     Every writer of this module calls it after the rename; a job that writes a
     file by other means calls it once the file is complete. The manifest rule
     refuses to certify a file whose hash differs from this record (see
-    :mod:`vprun.provenance`). Files outside a ``results/`` folder get no record.
+    :mod:`vprun.provenance`). Files outside a ``results/`` folder, or in a hidden
+    (temporary) folder of it, get no record (:func:`production_record_path`).
     """
     final = Path(path)
     record = production_record_path(final)
