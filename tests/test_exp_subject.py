@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import re
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -202,3 +203,128 @@ def test_figures_render(processed, tmp_path):
     assert curves["V0"][0, 1].max() == pytest.approx(2.5, abs=0.1)  # factory peak 2.5 BW
     save_figure(plot_mean_grf(curves, phase), [tmp_path / "m.png"])
     assert all((tmp_path / n).stat().st_size > 1000 for n in ("v.png", "v.pdf", "b.png", "m.png"))
+
+
+# --- containment of the per-stance analysis (issue 13) -------------------------------------------
+
+
+def _broken_copy(back: xr.Dataset, path) -> tuple[xr.Dataset, int]:
+    """A preprocessed file in which one V10 trial's step-0 stance has no samples (n_samples 0)."""
+    bad = back.copy(deep=True)
+    i = int(np.flatnonzero(bad["condition"].values == "V10")[0])
+    bad["n_samples"].values[i, list(bad["step"].values).index(0)] = 0
+    write_netcdf(bad, path)
+    with xr.open_dataset(path) as stored:
+        return stored.load(), i
+
+
+def test_a_trial_whose_analysis_fails_becomes_an_exclusion_row(processed, tmp_path):
+    _, back, _ = processed
+    bad, i = _broken_copy(back, tmp_path / "S01.nc")
+    broken_file = str(bad["source_file"].values[i])
+    # without a list to record into, the error propagates (nothing is dropped silently)
+    with pytest.raises(IndexError):
+        analyse_subject(bad, settings=AnalysisSettings())
+    excluded: list[dict] = []
+    stances, vp, gait = analyse_subject(bad, settings=AnalysisSettings(), excluded=excluded)
+    assert len(excluded) == 1
+    row = excluded[0]
+    assert list(row) == EXCLUSION_COLUMNS
+    assert (row["subject"], row["condition"], row["trial"], row["file"]) == (
+        "S01",
+        "V10",
+        int(bad["trial_number"].values[i]),
+        broken_file,
+    )
+    assert row["reason"].startswith(f"unexpected IndexError while analysing {broken_file}: ")
+    # the other trials are analysed as before; the broken one is in no table
+    assert len(stances) == 2 * (back.sizes["trial"] - 1)
+    assert broken_file not in set(stances["file"])
+    v10 = vp[(vp["condition"] == "V10") & (vp["dataset"] == 90)]
+    assert (v10["n_trials"] == 1).all()
+    good, _, _ = analyse_subject(back, settings=AnalysisSettings())
+    pd.testing.assert_frame_equal(
+        stances.reset_index(drop=True),
+        good[good["file"] != broken_file].reset_index(drop=True),
+    )
+
+
+def _run_virtual_point_job(results: Path, sheet_rows: pd.DataFrame, pre_excluded: pd.DataFrame):
+    """Run workflow/scripts/exp_virtual_point.py on results/exp/preprocessed/S01.nc as its job would."""
+    import runpy
+    from types import SimpleNamespace
+
+    from vprun.outputs import write_csv
+
+    nc = results / "exp" / "preprocessed" / "S01.nc"
+    excluded_csv = results / "exp" / "excluded" / "S01.csv"
+    write_csv(pre_excluded, excluded_csv)
+    sheet = results / "data" / "trial_sheet.csv"
+    write_csv(sheet_rows, sheet)
+    out = {
+        "stances": "stances.csv",
+        "vp": "vp_per_subject.csv",
+        "gait": "gait_per_subject.csv",
+        "excluded": "excluded_trials.csv",
+        "counts": "trial_counts.csv",
+    }
+    snakemake = SimpleNamespace(
+        input=SimpleNamespace(sheet=str(sheet), nc=[str(nc)], excluded=[str(excluded_csv)]),
+        output=SimpleNamespace(
+            subject_stances=[str(results / "exp/stances/S01.csv")],
+            subject_vp=[str(results / "exp/vp/S01.csv")],
+            subject_gait=[str(results / "exp/gait/S01.csv")],
+            **{k: str(results / "exp" / v) for k, v in out.items()},
+        ),
+        params=SimpleNamespace(analysis={"drop_fraction": 0.1, "r2_instants": 100}),
+        log=[str(results.parent / "logs" / "virtual_point.log")],
+    )
+    script = Path(__file__).resolve().parents[1] / "workflow/scripts/exp_virtual_point.py"
+    runpy.run_path(str(script), init_globals={"snakemake": snakemake}, run_name="__main__")
+
+
+def test_the_virtual_point_job_records_an_analysis_failure_in_excluded_trials(
+    subject_files, processed, tmp_path
+):
+    """The job on a crafted preprocessed file finishes, and results/exp/excluded_trials.csv holds the
+    preprocessing exclusions and the analysis failure; the trial counts account for it."""
+    _, back, pre_excluded = processed
+    results = tmp_path / "results"
+    nc = results / "exp" / "preprocessed" / "S01.nc"
+    nc.parent.mkdir(parents=True)
+    bad, i = _broken_copy(back, nc)
+    _run_virtual_point_job(results, subject_files, pre_excluded)
+    table = pd.read_csv(results / "exp/excluded_trials.csv", dtype={"subject": str})
+    assert list(table.columns) == EXCLUSION_COLUMNS
+    assert len(table) == len(pre_excluded) + 1
+    last = table.iloc[-1]
+    assert last["file"] == str(bad["source_file"].values[i]) and last["condition"] == "V10"
+    assert "unexpected IndexError while analysing" in last["reason"]
+    counts = pd.read_csv(results / "exp/trial_counts.csv").set_index("condition")
+    assert counts.loc["V10", "n_listed"] == 2
+    assert counts.loc["V10", "n_used"] == 1 and counts.loc["V10", "n_excluded"] == 1
+    assert "unexpected error while analysing" in (tmp_path / "logs/virtual_point.log").read_text()
+
+
+@pytest.mark.filterwarnings("ignore:Mean of empty slice", "ignore:invalid value encountered")
+def test_a_job_whose_analysis_fails_for_every_trial_fails_loudly(
+    subject_files, processed, tmp_path
+):
+    from vprun.experiment.aggregate import AllTrialsExcludedError
+
+    _, back, pre_excluded = processed
+    results = tmp_path / "results"
+    nc = results / "exp" / "preprocessed" / "S01.nc"
+    nc.parent.mkdir(parents=True)
+    bad = back.copy(deep=True)
+    bad["n_samples"].values[:] = 0
+    write_netcdf(bad, nc)
+    with pytest.raises(AllTrialsExcludedError) as info:
+        _run_virtual_point_job(results, subject_files, pre_excluded)
+    n_listed, n_used = len(subject_files), back.sizes["trial"]
+    assert (
+        f"every trial of the dataset was excluded ({n_listed} listed, 0 used, {n_listed} excluded)"
+        in str(info.value)
+    )
+    assert f"{n_used} x unexpected IndexError while analysing <file>" in str(info.value)
+    assert not (results / "exp/excluded_trials.csv").exists()

@@ -112,6 +112,33 @@ def test_the_manifest_refuses_an_edited_file_and_names_it(tmp_path):
     assert n == 1 and (results / "MANIFEST.sha256").read_text().endswith("  results/tables/u.md\n")
 
 
+def test_the_records_name_no_dataset_location(tmp_path):
+    """config.yaml and provenance.json identify a local dataset by its data manifest, not its path."""
+    import json
+
+    import yaml
+
+    from vprun.provenance import LOCAL_PATH_RECORD, config_hash, provenance_record, recorded_config
+
+    manifest = tmp_path / "dataset_manifest.csv"
+    manifest.write_text("file,sha256\nS01/a.c3d," + "0" * 64 + "\n")
+    records = []
+    for where in ("/mnt/labA/dataset", "/srv/elsewhere/copyB"):
+        config = {"data": {"source": "local", "local_path": where}, "analysis": {"r2_instants": 100}}
+        rec = provenance_record(config, data_manifest=manifest, repo=str(tmp_path))
+        text = json.dumps(rec) + yaml.safe_dump(recorded_config(config))
+        assert where not in text and "labA" not in text and "copyB" not in text
+        assert rec["config"]["data"] == {"source": "local", "local_path": LOCAL_PATH_RECORD}
+        assert rec["config"]["analysis"] == {"r2_instants": 100}
+        assert config["data"]["local_path"] == where  # the caller's config is not changed
+        # verify recomputes the hash from config.yaml: both record the same configuration
+        assert rec["config_sha256"] == config_hash(recorded_config(config))
+        records.append(rec)
+    assert records[0] == records[1]
+    synthetic = {"data": {"source": "synthetic", "local_path": None}}
+    assert recorded_config(synthetic) == synthetic
+
+
 @pytest.mark.integration
 def test_verify_names_every_file_that_does_not_match(small_build, tmp_path):
     work = _copy_build(small_build, tmp_path / "work")
@@ -279,14 +306,13 @@ def test_switching_to_a_local_source_leaves_no_stale_file_in_the_manifest(local_
     assert not any(
         f.startswith(".store/") for f in man["file"]
     )  # reached through S02/, listed once
-    # no output names the folder the data live in (only the config record does, by design)
+    # no file under results/ (config record, provenance, CSV, NetCDF attributes, production
+    # records) names the folder the data live in, or any other absolute path of this build
     for path in (work / "results").rglob("*"):
-        if (
-            path.is_file()
-            and ".production" not in path.parts
-            and path.name not in ("config.yaml", "provenance.json")
-        ):
-            assert str(lab).encode() not in path.read_bytes(), path
+        if path.is_file():
+            data = path.read_bytes()
+            assert str(lab).encode() not in data, path
+            assert str(work.parent).encode() not in data, path
 
 
 @pytest.mark.integration
@@ -309,7 +335,12 @@ def test_clean_stale_lists_and_removes_files_of_another_configuration(local_buil
     assert not (work / "results/.production/dataset").exists()
     assert stale_files(work / "results") == []
     assert _sha256sum_check(work).returncode == 0
-    assert _vprun(work, "verify").returncode == 0, _vprun(work, "verify").stderr
+    verify = _vprun(work, "verify")
+    assert verify.returncode == 0, verify.stderr
+    assert "the dataset's own files were not checked: data.source is local" in verify.stdout
+    with_data = _vprun(work, "verify", "--dataset", str(local_build[1]))
+    assert with_data.returncode == 0, with_data.stderr
+    assert "not checked" not in with_data.stdout
     assert clean_stale(work / "results") == []
 
 
@@ -333,12 +364,23 @@ def test_two_copies_of_one_dataset_at_different_paths_give_identical_manifests(
         line.split("  ", 1)[::-1]
         for line in (work / "results/MANIFEST.sha256").read_text().splitlines()
     )
-    assert set(a) == set(b)
-    # config.yaml and provenance.json record data.local_path (where the data were read); every result is
-    # byte-identical, the data manifest (the dataset's content) included
-    differ = sorted(name for name in a if a[name] != b[name])
-    assert differ == ["results/config.yaml", "results/provenance.json"], differ
-    assert "results/data/dataset_manifest.csv" in a and "results/exp/preprocessed/NA.nc" in a
+    # the whole manifest is identical: config.yaml and provenance.json included (they identify the
+    # dataset by its data manifest, not by where it lives); the path is only in the logs
+    differ = sorted(name for name in set(a) | set(b) if a.get(name) != b.get(name))
+    assert differ == [], differ
+    assert a == b
+    for name in ("results/data/dataset_manifest.csv", "results/exp/preprocessed/NA.nc"):
+        assert name in a
+    for name in ("results/config.yaml", "results/provenance.json"):
+        assert (work / name).read_bytes() == (work_a / name).read_bytes()
+    assert str(lab_b) in (work / "logs/provenance.log").read_text()
+    # verify --dataset still checks the dataset's own files against the data manifest
+    assert _vprun(work, "verify", "--dataset", str(lab_b)).returncode == 0
+    edited = lab_b / ".hidden" / next((lab_b / ".hidden").iterdir()).name
+    edited.write_bytes(edited.read_bytes() + b"\0")
+    proc = _vprun(work, "verify", "--dataset", str(lab_b))
+    assert proc.returncode == 1
+    assert f"{edited.as_posix()}: dataset file differs from the data manifest" in proc.stderr
 
 
 @pytest.mark.integration

@@ -1,7 +1,8 @@
 """Command line of vprun: ``python -m vprun inspect|figshare registry|c3d|verify|clean-stale ...``.
 
-``verify [RESULTS]`` checks the manifest, the production hashes and the provenance record and exits 1
-naming every file that does not match; ``clean-stale [RESULTS] [--dry-run]`` lists and removes files
+``verify [RESULTS] [--dataset PATH]`` checks the manifest, the production hashes and the provenance
+record (and the dataset's files: those of a local source with ``--dataset``) and exits 1 naming every
+file that does not match; ``clean-stale [RESULTS] [--dry-run]`` lists and removes files
 of another configuration that the manifest does not list (:mod:`vprun.provenance`).
 
 ``c3d FILE...`` tells what the pipeline will make of C3D files (:mod:`vprun.io.c3d_report`);
@@ -93,6 +94,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     p_verify.add_argument(
         "results", nargs="?", default="results", help="results folder (default: results)"
     )
+    p_verify.add_argument(
+        "--dataset",
+        metavar="PATH",
+        help="the dataset folder of a local source (data.local_path), to check its files against "
+        "the data manifest too (the results do not record where it lives)",
+    )
     p_stale = sub.add_parser(
         "clean-stale",
         help="list and remove files the manifest does not list (left by another configuration)",
@@ -111,7 +118,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         from vprun.provenance import integrity_command
 
         return integrity_command(
-            args.command, args.results, dry_run=getattr(args, "dry_run", False)
+            args.command,
+            args.results,
+            dry_run=getattr(args, "dry_run", False),
+            dataset=getattr(args, "dataset", None),
         )
     if args.command == "figshare":
         return args.run(args)

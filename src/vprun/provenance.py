@@ -38,6 +38,9 @@ __all__ = [
     "integrity_command",
     "clean_stale",
     "config_hash",
+    "dataset_folder",
+    "recorded_config",
+    "LOCAL_PATH_RECORD",
     "stale_files",
     "verify_results",
     "file_sha256",
@@ -120,13 +123,38 @@ def package_versions(
     return dict(sorted(versions.items()))
 
 
+#: What ``results/config.yaml`` and ``provenance.json`` record for ``data.local_path``: the dataset
+#: is identified by its content (``results/data/dataset_manifest.csv``: every file by its
+#: dataset-relative path and SHA-256, whose hash ``provenance.json`` holds), never by where it lives,
+#: so two copies of one dataset at different paths give identical results. The path itself goes to
+#: the job's log.
+LOCAL_PATH_RECORD = "<the dataset folder: its files and SHA-256 are in results/data/dataset_manifest.csv>"
+
+
+def recorded_config(config: Mapping[str, Any]) -> dict[str, Any]:
+    """The configuration as the results record it: ``data.local_path`` replaced by :data:`LOCAL_PATH_RECORD`.
+
+    Every other key is kept; ``config`` is not changed. Used for ``results/config.yaml`` and the
+    ``config`` and ``config_sha256`` of ``results/provenance.json``.
+    """
+    out = dict(config)
+    data = out.get("data")
+    if isinstance(data, Mapping) and data.get("local_path") is not None:
+        out["data"] = {**data, "local_path": LOCAL_PATH_RECORD}
+    return out
+
+
 def provenance_record(
     config: Mapping[str, Any], *, data_manifest: str | os.PathLike[str] | None, repo: str = "."
 ) -> dict[str, Any]:
-    """Everything that determines the results, without wall-clock time."""
+    """Everything that determines the results, without wall-clock time.
+
+    ``config`` is recorded as :func:`recorded_config` gives it (no dataset location).
+    """
+    config = recorded_config(config)
     return {
         "config_sha256": config_hash(config),
-        "config": dict(config),
+        "config": config,
         "data_manifest": str(data_manifest) if data_manifest else None,
         "data_manifest_sha256": file_sha256(data_manifest) if data_manifest else None,
         "git": git_state(repo),
@@ -275,14 +303,41 @@ def _manifest_entries(manifest: Path) -> list[tuple[str, str]]:
     return entries
 
 
-def verify_results(results_dir: str | os.PathLike[str] = "results") -> list[tuple[str, str]]:
+def dataset_folder(
+    results_dir: str | os.PathLike[str] = "results",
+    dataset: str | os.PathLike[str] | None = None,
+) -> Path | None:
+    """The dataset folder whose files the data manifest of ``results_dir`` lists.
+
+    ``dataset`` when given; else ``results/dataset`` (the synthetic and figshare sources). None for
+    a local source without ``dataset``: the results do not record where a local dataset lives.
+    """
+    root = Path(results_dir)
+    if dataset is not None:
+        return Path(dataset)
+    try:
+        prov = json.loads((root / "provenance.json").read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        prov = {}
+    data = (prov.get("config") or {}).get("data") or {}
+    if data.get("source") == "local":
+        return None
+    return root / "dataset"
+
+
+def verify_results(
+    results_dir: str | os.PathLike[str] = "results",
+    *,
+    dataset: str | os.PathLike[str] | None = None,
+) -> list[tuple[str, str]]:
     """Check a results folder: manifest, production hashes and the provenance record.
 
     * every file in ``MANIFEST.sha256`` exists and has the listed SHA-256, and
       the listed SHA-256 equals the file's production hash;
     * ``provenance.json`` records the hash of ``config.yaml``'s configuration and
       of the data manifest, and every dataset file listed in the data manifest
-      still has its recorded SHA-256.
+      still has its recorded SHA-256 (in the folder :func:`dataset_folder` gives:
+      for a local source only when ``dataset`` names it).
 
     Returns
     -------
@@ -353,27 +408,19 @@ def verify_results(results_dir: str | os.PathLike[str] = "results") -> list[tupl
         else:
             if file_sha256(dm) != prov.get("data_manifest_sha256"):
                 problems.append((data_manifest, "differs from its hash in provenance.json"))
-            problems += _verify_dataset(dm, prov, project)
+            folder = dataset_folder(root, dataset)
+            if folder is not None:
+                problems += _verify_dataset(dm, folder)
     for rel in ("provenance.json", "config.yaml"):
         if (root / rel).is_file() and f"{root.name}/{rel}" not in names:
             problems.append((f"{root.name}/{rel}", "not listed in the manifest"))
     return problems
 
 
-def _verify_dataset(
-    data_manifest: Path, prov: Mapping[str, Any], project: Path
-) -> list[tuple[str, str]]:
-    """Dataset files whose content differs from the data manifest."""
+def _verify_dataset(data_manifest: Path, folder: Path) -> list[tuple[str, str]]:
+    """Dataset files of ``folder`` whose content differs from the data manifest."""
     import pandas as pd
 
-    data = (prov.get("config") or {}).get("data") or {}
-    folder = (
-        Path(data["local_path"])
-        if data.get("source") == "local" and data.get("local_path")
-        else (project / "results" / "dataset")
-    )
-    if not folder.is_absolute():
-        folder = project / folder
     table = pd.read_csv(data_manifest, dtype=str, keep_default_na=False)
     problems = []
     for row in table.itertuples(index=False):
@@ -461,7 +508,11 @@ def netcdf_provenance(parameters: Mapping[str, Any], *, repo: str = ".") -> dict
 
 
 def integrity_command(
-    command: str, results_dir: str | os.PathLike[str], *, dry_run: bool = False
+    command: str,
+    results_dir: str | os.PathLike[str],
+    *,
+    dry_run: bool = False,
+    dataset: str | os.PathLike[str] | None = None,
 ) -> int:
     """``python -m vprun verify|clean-stale RESULTS``: print findings, return the exit status."""
     root = Path(results_dir)
@@ -469,7 +520,15 @@ def integrity_command(
         print(f"vprun {command}: no results folder {str(root)!r}", file=sys.stderr)
         return 2
     if command == "verify":
-        problems = verify_results(root)
+        if dataset is not None and not Path(dataset).is_dir():
+            print(f"vprun verify: no dataset folder {str(dataset)!r}", file=sys.stderr)
+            return 2
+        problems = verify_results(root, dataset=dataset)
+        if dataset_folder(root, dataset) is None:
+            print(
+                "vprun verify: the dataset's own files were not checked: data.source is local and "
+                "the results do not record where the dataset lives (pass --dataset PATH)"
+            )
         if problems:
             print(f"vprun verify: {len(problems)} file(s) do not match:", file=sys.stderr)
             for path, why in problems:

@@ -20,10 +20,13 @@ with script_logging(snakemake.log[0]):
     # only after the download).
     by_subject = {Path(p).stem: k for k, p in enumerate(out.subject_stances)}
     stances, vp, gait = [], [], []
+    # Containment: a trial whose analysis raises becomes a row of excluded_trials.csv (beside the
+    # preprocessing exclusions), never a failed job.
+    analysis_excluded = []
     for nc in snakemake.input.nc:
         with xr.open_dataset(nc) as ds:
             ds = ds.load()
-        st, v, g = analyse_subject(ds, settings=settings)
+        st, v, g = analyse_subject(ds, settings=settings, excluded=analysis_excluded)
         log.info("%s: %d stances", ds.attrs.get("subject", nc), len(st))
         k = by_subject.get(Path(nc).stem)
         if k is not None:
@@ -39,7 +42,8 @@ with script_logging(snakemake.log[0]):
                 p, dtype={"subject": str, "condition": str}, keep_default_na=False, na_values=[""]
             )
             for p in snakemake.input.excluded
-        ],
+        ]
+        + [pd.DataFrame(analysis_excluded, columns=EXCLUSION_COLUMNS)],
         columns=EXCLUSION_COLUMNS,
     )
     stances = concat_tables(stances)

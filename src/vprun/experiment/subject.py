@@ -424,8 +424,27 @@ def steps_from_dataset(ds: xr.Dataset, trial: int) -> list[StepSeries]:
     return out
 
 
-def analyse_subject(ds: xr.Dataset, /, *, settings: AnalysisSettings):
+def analyse_subject(
+    ds: xr.Dataset,
+    /,
+    *,
+    settings: AnalysisSettings,
+    excluded: list[dict] | None = None,
+):
     """Per-stance and per-condition analysis of one subject's preprocessed dataset.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        A ``results/exp/preprocessed/{subject}.nc`` dataset (:func:`subject_dataset`).
+    settings : AnalysisSettings
+    excluded : list of dict, optional
+        Containment (issue 13): when given, an exception while one trial is analysed (either
+        stance, either dataset) does not stop the analysis; the trial is left out of every
+        table and a row ``subject, condition, trial, file, reason`` (``EXCLUSION_COLUMNS``) is
+        appended here, the reason naming the file and the error type ("unexpected <ErrorType>
+        while analysing <file>: <message>"; the traceback goes to the log). When None, the
+        exception propagates.
 
     Returns
     -------
@@ -444,51 +463,73 @@ def analyse_subject(ds: xr.Dataset, /, *, settings: AnalysisSettings):
     rows = []
     angles: dict[tuple, list] = {}
     for i in range(ds.sizes["trial"]):
-        cond = str(ds["condition"].values[i])
-        steps = steps_from_dataset(ds, i)
-        base = {
+        meta = {
             "subject": subject,
-            "condition": cond,
+            "condition": str(ds["condition"].values[i]),
             "trial": int(ds["trial_number"].values[i]),
             "file": str(ds["source_file"].values[i]),
-        } | _trial_record(ds, i)
-        mass = float(ds["mass_kg"].values[i])
-        leg = float(ds["leg_length_m"].values[i])
-        speed = float(np.mean(np.concatenate([s.com_vx_m_per_s for s in steps])))
-        td = {s.step: s.touchdown_s for s in steps}
-        for st in steps:
-            row = base | {"step": st.step} | stance_quantities(st, mass_kg=mass, leg_length_m=leg)
-            row["speed_m_per_s"] = speed
-            row["duty_factor"] = (
-                (row["stance_time_s"] / (2.0 * (td[0] - td[-1]))) if st.step == 0 else np.nan
+        }
+        try:
+            trial_rows, trial_angles = _analyse_trial(ds, i, meta, settings)
+        except Exception as exc:  # noqa: BLE001 - containment: one trial never stops the job
+            if excluded is None:
+                raise
+            log.exception("unexpected error while analysing %s", meta["file"])
+            excluded.append(
+                meta
+                | {
+                    "reason": f"unexpected {type(exc).__name__} while analysing "
+                    f"{meta['file']}: {exc}"
+                }
             )
-            if cond in NO_VP_CONDITIONS:
-                row["vp_status"] = (
-                    "not estimated: C0 plate-2 CoP is not the foot's (block under the sheet)"
-                )
-            else:
-                row["vp_status"] = "ok"
-                for dataset in DATASETS:
-                    try:
-                        vp, th_f, th_vp, spread, n_lines = stance_vp(
-                            st, dropped=settings.dropped(dataset), instants=settings.r2_instants
-                        )
-                    except DegenerateLinesError as exc:
-                        row["vp_status"] = f"no VP for the {dataset} % dataset: {exc}"
-                        continue
-                    row |= {
-                        f"vp_x_{dataset}_m": vp[0],
-                        f"vp_z_{dataset}_m": vp[1],
-                        f"vp_spread_{dataset}_m": spread,
-                        f"n_lines_{dataset}": n_lines,
-                        f"r2_trial_{dataset}": r_squared(th_f, th_vp),
-                    }
-                    angles.setdefault((cond, st.step, dataset), []).append((th_f, th_vp))
-            rows.append(row)
+            continue
+        rows += trial_rows
+        for key, pair in trial_angles:
+            angles.setdefault(key, []).append(pair)
     stances = pd.DataFrame(rows, columns=_stance_columns())
     vp = _vp_table(stances, angles, subject)
     gait = _gait_table(stances, subject)
     return stances, vp, gait
+
+
+def _analyse_trial(ds: xr.Dataset, i: int, meta: dict, settings: AnalysisSettings):
+    """The stance rows of trial index ``i`` and its ((condition, step, dataset), angles) pairs."""
+    cond = meta["condition"]
+    steps = steps_from_dataset(ds, i)
+    base = meta | _trial_record(ds, i)
+    mass = float(ds["mass_kg"].values[i])
+    leg = float(ds["leg_length_m"].values[i])
+    speed = float(np.mean(np.concatenate([s.com_vx_m_per_s for s in steps])))
+    td = {s.step: s.touchdown_s for s in steps}
+    rows, angles = [], []
+    for st in steps:
+        row = base | {"step": st.step} | stance_quantities(st, mass_kg=mass, leg_length_m=leg)
+        row["speed_m_per_s"] = speed
+        row["duty_factor"] = (
+            (row["stance_time_s"] / (2.0 * (td[0] - td[-1]))) if st.step == 0 else np.nan
+        )
+        if cond in NO_VP_CONDITIONS:
+            row["vp_status"] = "not estimated: C0 plate-2 CoP is not the foot's (block under the sheet)"
+        else:
+            row["vp_status"] = "ok"
+            for dataset in DATASETS:
+                try:
+                    vp, th_f, th_vp, spread, n_lines = stance_vp(
+                        st, dropped=settings.dropped(dataset), instants=settings.r2_instants
+                    )
+                except DegenerateLinesError as exc:
+                    row["vp_status"] = f"no VP for the {dataset} % dataset: {exc}"
+                    continue
+                row |= {
+                    f"vp_x_{dataset}_m": vp[0],
+                    f"vp_z_{dataset}_m": vp[1],
+                    f"vp_spread_{dataset}_m": spread,
+                    f"n_lines_{dataset}": n_lines,
+                    f"r2_trial_{dataset}": r_squared(th_f, th_vp),
+                }
+                angles.append(((cond, st.step, dataset), (th_f, th_vp)))
+        rows.append(row)
+    return rows, angles
 
 
 #: Per-trial record columns of the stance table: what preprocessing applied to the trial.
