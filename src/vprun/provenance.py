@@ -569,7 +569,7 @@ def all_drops_fall_warning(recovery_csv: str | os.PathLike[str]) -> str | None:
     return (
         f"WARNING: every simulated step-down falls (dz_m = {drops} m; see {path.as_posix()}): "
         "the controller settings do not stabilise the runner; try the default "
-        "simulation.controller (k_vp 0.125, apex_angle_change) or see config/README.md"
+        "simulation.controller (k_vp 0: the VP held at -180 deg, k_xdot0 ratios 0) or see config/README.md"
     )
 
 
