@@ -124,7 +124,10 @@ def test_the_records_name_no_dataset_location(tmp_path):
     manifest.write_text("file,sha256\nS01/a.c3d," + "0" * 64 + "\n")
     records = []
     for where in ("/mnt/labA/dataset", "/srv/elsewhere/copyB"):
-        config = {"data": {"source": "local", "local_path": where}, "analysis": {"r2_instants": 100}}
+        config = {
+            "data": {"source": "local", "local_path": where},
+            "analysis": {"r2_instants": 100},
+        }
         rec = provenance_record(config, data_manifest=manifest, repo=str(tmp_path))
         text = json.dumps(rec) + yaml.safe_dump(recorded_config(config))
         assert where not in text and "labA" not in text and "copyB" not in text

@@ -128,7 +128,9 @@ def package_versions(
 #: dataset-relative path and SHA-256, whose hash ``provenance.json`` holds), never by where it lives,
 #: so two copies of one dataset at different paths give identical results. The path itself goes to
 #: the job's log.
-LOCAL_PATH_RECORD = "<the dataset folder: its files and SHA-256 are in results/data/dataset_manifest.csv>"
+LOCAL_PATH_RECORD = (
+    "<the dataset folder: its files and SHA-256 are in results/data/dataset_manifest.csv>"
+)
 
 
 def recorded_config(config: Mapping[str, Any]) -> dict[str, Any]:

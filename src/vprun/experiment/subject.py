@@ -509,7 +509,9 @@ def _analyse_trial(ds: xr.Dataset, i: int, meta: dict, settings: AnalysisSetting
             (row["stance_time_s"] / (2.0 * (td[0] - td[-1]))) if st.step == 0 else np.nan
         )
         if cond in NO_VP_CONDITIONS:
-            row["vp_status"] = "not estimated: C0 plate-2 CoP is not the foot's (block under the sheet)"
+            row["vp_status"] = (
+                "not estimated: C0 plate-2 CoP is not the foot's (block under the sheet)"
+            )
         else:
             row["vp_status"] = "ok"
             for dataset in DATASETS:
