@@ -3914,9 +3914,7 @@ claims:
   - results/tables/stepdown_recovery.csv
   expr: max(np.where(cells('results/tables/stepdown_recovery.csv', 'recovered_at_step') < 0, np.inf, cells('results/tables/stepdown_recovery.csv',
     'recovered_at_step')))
-  explanation: 'the leg-gain finding: with the appendix leg-angle gains no reading of Δθ_C and no k_vp recovers
-    all four drops within 15 steps (results/sim/kvp_scan.nc); per drop see results/tables/stepdown_recovery.csv;
-    ∞ = a drop that falls or never settles'
+  explanation: "recovery within 15 steps depends on the controller: the default (k_vp = 0 with the VP held at −180 deg and k_xdot0 ratios 0: the controller scan's robust choice, issue 11) recovers all four drops (at steps 10, 11, 15 and 15 in the default build) and is the only scanned setting that does (results/tables/recovery_claims.csv); with the appendix's k_xdot0 ratios no scanned reading of Δθ_C and no k_vp recovers all four within 15 steps (the former default, apex_angle_change with k_vp = 0.125 and the appendix's k_xdot0 ratios 0.5 and 0.3, recovers −10 and −20 cm at steps 8 and 16 and falls at −30 and −40 cm); per drop see results/tables/stepdown_recovery.csv; ∞ = a drop that falls or never settles"
 - id: r.sim.recovered_within_15.dz10
   section: 3.2 Simulation results
   quantity: recovery step of the -10 cm drop
@@ -3933,9 +3931,7 @@ claims:
   - results/tables/stepdown_recovery.csv
   expr: float(np.where(cell('results/tables/stepdown_recovery.csv', 'recovered_at_step', dz_m=-0.1) < 0, np.inf,
     cell('results/tables/stepdown_recovery.csv', 'recovered_at_step', dz_m=-0.1)))
-  explanation: 'the leg-gain finding: this drop does not recover within 15 steps with the appendix leg-angle gains
-    and the default VP controller (∞: it falls or never settles; see results/tables/stepdown_recovery.csv and the
-    k_vp scan)'
+  explanation: "recovery within 15 steps depends on the controller: the default (k_vp = 0 with the VP held at −180 deg and k_xdot0 ratios 0: the controller scan's robust choice, issue 11) recovers every drop within 15 steps in the default build; the former default, apex_angle_change with k_vp = 0.125 and the appendix's k_xdot0 ratios 0.5 and 0.3, recovers −10 and −20 cm at steps 8 and 16 and falls at −30 and −40 cm (∞: it falls or never settles; see results/tables/stepdown_recovery.csv and results/tables/recovery_claims.csv)"
   figures:
   - sim_trajectories
   - sim_kvp_scan
@@ -3955,9 +3951,7 @@ claims:
   - results/tables/stepdown_recovery.csv
   expr: float(np.where(cell('results/tables/stepdown_recovery.csv', 'recovered_at_step', dz_m=-0.2) < 0, np.inf,
     cell('results/tables/stepdown_recovery.csv', 'recovered_at_step', dz_m=-0.2)))
-  explanation: 'the leg-gain finding: this drop does not recover within 15 steps with the appendix leg-angle gains
-    and the default VP controller (∞: it falls or never settles; see results/tables/stepdown_recovery.csv and the
-    k_vp scan)'
+  explanation: "recovery within 15 steps depends on the controller: the default (k_vp = 0 with the VP held at −180 deg and k_xdot0 ratios 0: the controller scan's robust choice, issue 11) recovers every drop within 15 steps in the default build; the former default, apex_angle_change with k_vp = 0.125 and the appendix's k_xdot0 ratios 0.5 and 0.3, recovers −10 and −20 cm at steps 8 and 16 and falls at −30 and −40 cm (∞: it falls or never settles; see results/tables/stepdown_recovery.csv and results/tables/recovery_claims.csv)"
   figures:
   - sim_trajectories
   - sim_kvp_scan
@@ -3977,9 +3971,7 @@ claims:
   - results/tables/stepdown_recovery.csv
   expr: float(np.where(cell('results/tables/stepdown_recovery.csv', 'recovered_at_step', dz_m=-0.3) < 0, np.inf,
     cell('results/tables/stepdown_recovery.csv', 'recovered_at_step', dz_m=-0.3)))
-  explanation: 'the leg-gain finding: this drop does not recover within 15 steps with the appendix leg-angle gains
-    and the default VP controller (∞: it falls or never settles; see results/tables/stepdown_recovery.csv and the
-    k_vp scan)'
+  explanation: "recovery within 15 steps depends on the controller: the default (k_vp = 0 with the VP held at −180 deg and k_xdot0 ratios 0: the controller scan's robust choice, issue 11) recovers every drop within 15 steps in the default build; the former default, apex_angle_change with k_vp = 0.125 and the appendix's k_xdot0 ratios 0.5 and 0.3, recovers −10 and −20 cm at steps 8 and 16 and falls at −30 and −40 cm (∞: it falls or never settles; see results/tables/stepdown_recovery.csv and results/tables/recovery_claims.csv)"
   figures:
   - sim_trajectories
   - sim_kvp_scan
@@ -3999,9 +3991,7 @@ claims:
   - results/tables/stepdown_recovery.csv
   expr: float(np.where(cell('results/tables/stepdown_recovery.csv', 'recovered_at_step', dz_m=-0.4) < 0, np.inf,
     cell('results/tables/stepdown_recovery.csv', 'recovered_at_step', dz_m=-0.4)))
-  explanation: 'the leg-gain finding: this drop does not recover within 15 steps with the appendix leg-angle gains
-    and the default VP controller (∞: it falls or never settles; see results/tables/stepdown_recovery.csv and the
-    k_vp scan)'
+  explanation: "recovery within 15 steps depends on the controller: the default (k_vp = 0 with the VP held at −180 deg and k_xdot0 ratios 0: the controller scan's robust choice, issue 11) recovers every drop within 15 steps in the default build; the former default, apex_angle_change with k_vp = 0.125 and the appendix's k_xdot0 ratios 0.5 and 0.3, recovers −10 and −20 cm at steps 8 and 16 and falls at −30 and −40 cm (∞: it falls or never settles; see results/tables/stepdown_recovery.csv and results/tables/recovery_claims.csv)"
   figures:
   - sim_trajectories
   - sim_kvp_scan
@@ -4173,8 +4163,7 @@ claims:
   - results/sim/stepdown.nc
   expr: min(-100.0 * (nc('results/sim/stepdown.nc', 'vp_hip_x_m', step=1) - nc('results/sim/stepdown.nc', 'vp_hip_x_m',
     step=-1)))
-  explanation: the VP shift of step 1 is set by the VP-angle law, whose trunk measure Δθ_C the paper does not define;
-    vprun's default reading (apex_angle_change, k_vp = 0.125) is the best of the k_vp scan
+  explanation: "the VP shift of step 1 is set by the VP-angle law, whose trunk measure Δθ_C the paper does not define; the default controller (k_vp = 0 with the VP held at −180 deg and k_xdot0 ratios 0: the controller scan's robust choice, issue 11) was chosen to recover all four drops, not to fit the step-1 numbers (results/tables/recovery_claims.csv): it gives 1.27–3.19 cm in the default build (the former default, apex_angle_change with k_vp = 0.125 and the appendix's k_xdot0 ratios 0.5 and 0.3: 1.30–3.12 cm)"
   figures:
   - sim_trajectories
 - id: r.sim.s1.vp_left.hi
@@ -4192,8 +4181,7 @@ claims:
   - results/sim/stepdown.nc
   expr: max(-100.0 * (nc('results/sim/stepdown.nc', 'vp_hip_x_m', step=1) - nc('results/sim/stepdown.nc', 'vp_hip_x_m',
     step=-1)))
-  explanation: the VP shift of step 1 is set by the VP-angle law, whose trunk measure Δθ_C the paper does not define;
-    vprun's default reading (apex_angle_change, k_vp = 0.125) is the best of the k_vp scan
+  explanation: "the VP shift of step 1 is set by the VP-angle law, whose trunk measure Δθ_C the paper does not define; the default controller (k_vp = 0 with the VP held at −180 deg and k_xdot0 ratios 0: the controller scan's robust choice, issue 11) was chosen to recover all four drops, not to fit the step-1 numbers (results/tables/recovery_claims.csv): it gives 1.27–3.19 cm in the default build (the former default, apex_angle_change with k_vp = 0.125 and the appendix's k_xdot0 ratios 0.5 and 0.3: 1.30–3.12 cm)"
   figures:
   - sim_trajectories
 - id: r.sim.s1.vp_down.lo
@@ -4296,8 +4284,7 @@ claims:
   - results/sim/base_gait.nc
   expr: min(fold(nc('results/sim/stepdown.nc', 'leg_deflection_m', step=1), float(nc('results/sim/base_gait.nc',
     'leg_deflection_m'))))
-  explanation: 'as at step 0, the paper''s ''leg deflection'' folds are most likely folds of the peak spring energy
-    (spring_energy_max_j: 0.70–2.32 in the default build)'
+  explanation: "as at step 0, the paper's 'leg deflection' folds are most likely folds of the peak spring energy (spring_energy_max_j: 0.58–2.17 in the default build, whose step 1 follows the default controller, k_vp = 0 with the VP held at −180 deg and k_xdot0 ratios 0: the controller scan's robust choice, issue 11; 0.70–2.32 with the former default, apex_angle_change with k_vp = 0.125 and the appendix's k_xdot0 ratios 0.5 and 0.3)"
   figures:
   - sim_energy
 - id: r.sim.s1.leg_deflection_fold.hi
@@ -4315,8 +4302,7 @@ claims:
   - results/sim/base_gait.nc
   expr: max(fold(nc('results/sim/stepdown.nc', 'leg_deflection_m', step=1), float(nc('results/sim/base_gait.nc',
     'leg_deflection_m'))))
-  explanation: 'as at step 0, the paper''s ''leg deflection'' folds are most likely folds of the peak spring energy
-    (spring_energy_max_j: 0.70–2.32 in the default build)'
+  explanation: "as at step 0, the paper's 'leg deflection' folds are most likely folds of the peak spring energy (spring_energy_max_j: 0.58–2.17 in the default build, whose step 1 follows the default controller, k_vp = 0 with the VP held at −180 deg and k_xdot0 ratios 0: the controller scan's robust choice, issue 11; 0.70–2.32 with the former default, apex_angle_change with k_vp = 0.125 and the appendix's k_xdot0 ratios 0.5 and 0.3)"
   figures:
   - sim_energy
 - id: r.sim.s1.damper_fold.lo
@@ -4737,8 +4723,7 @@ claims:
   - results/sim/base_gait.nc
   expr: max(-cells('results/tables/stepdown_recovery.csv', 'dz_m', status='ok')) / float(ncjson('results/sim/base_gait.nc',
     'model_parameters', 'leg_length_m'))
-  explanation: 'the leg-gain finding: with the appendix leg-angle gains and the default VP controller the larger
-    drops do not recover (see r.sim.recovered_within_15.* and results/tables/stepdown_recovery.csv)'
+  explanation: "drops up to 0.4 leg lengths recover with the default controller (k_vp = 0 with the VP held at −180 deg and k_xdot0 ratios 0: the controller scan's robust choice, issue 11); with the former default, apex_angle_change with k_vp = 0.125 and the appendix's k_xdot0 ratios 0.5 and 0.3, the −30 and −40 cm drops fall (see r.sim.recovered_within_15.* and results/tables/stepdown_recovery.csv)"
 - id: d.level.com_height_max.exp
   section: 4.2 Experiments vs. model
   quantity: CoM height, maximum in stance, level running (V0)
@@ -5189,8 +5174,7 @@ claims:
   - results/tables/exp_vs_model.csv
   expr: cell('results/tables/exp_vs_model.csv', 'model_value', quantity='trunk_excursion_deg', experiment_condition='V10',
     model_step=1)
-  explanation: step 1 follows the VP-angle law, whose trunk measure Δθ_C the paper does not define; the default
-    reading (apex_angle_change, k_vp = 0.125) gives a larger step-1 excursion
+  explanation: "step 1 follows the VP-angle law, whose trunk measure Δθ_C the paper does not define; the default controller (k_vp = 0 with the VP held at −180 deg and k_xdot0 ratios 0: the controller scan's robust choice, issue 11) gives a smaller step-1 excursion (6.6 deg in the default build; the former default, apex_angle_change with k_vp = 0.125 and the appendix's k_xdot0 ratios 0.5 and 0.3: 9.8 deg)"
   figures:
   - compare_com_states_se
 - id: d.level.peak_grf_x.exp

@@ -36,6 +36,28 @@ def test_registry_has_well_over_100_claims_with_unique_ids(claims):
     assert len({c.id for c in claims}) == len(claims)
 
 
+def test_explanations_name_the_default_controller_of_the_config(claims):
+    """An explanation that gives "the default" controller's k_vp or k_xdot0 ratios gives those of
+    config/config.yaml (a former default is called "former")."""
+    controller = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["simulation"][
+        "controller"
+    ]
+    ratios = {controller["k_xdot0_ratio_at_10cm"], controller["k_xdot0_ratio_at_40cm"]}
+    wrong = []
+    for c in claims:
+        for m in re.finditer(r"(\bformer )?default\b([^;]*?)(?=;|$)", c.explanation):
+            if m.group(1):
+                continue
+            said = m.group(2)
+            k_vp = re.search(r"k_vp = (-?[\d.]+)", said)
+            if k_vp and float(k_vp.group(1)) != controller["k_vp"]:
+                wrong.append((c.id, m.group(0)))
+            ratio = re.search(r"k_xdot0 ratios (-?[\d.]+)", said)
+            if ratio and float(ratio.group(1)) not in ratios:
+                wrong.append((c.id, m.group(0)))
+    assert not wrong, wrong
+
+
 def test_every_cell_of_table1_is_a_claim(claims):
     """23 rows x 3 conditions x (mean, s.d.) plus p, F and eta^2 of each row = 207 claims."""
     t1 = [c for c in claims if c.id.startswith("t1.")]
