@@ -506,8 +506,27 @@ def trial_steps(ds: xr.Dataset, /, *, condition: str, trial: int) -> list[StepSe
     return out
 
 
-def analyse_subject(ds: xr.Dataset, /, *, settings: AnalysisSettings):
+def analyse_subject(
+    ds: xr.Dataset,
+    /,
+    *,
+    settings: AnalysisSettings,
+    excluded: list[dict] | None = None,
+):
     """Per-stance and per-condition analysis of one subject's preprocessed dataset.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        A ``results/exp/preprocessed/{subject}.nc`` dataset (:func:`pack_subject`).
+    settings : AnalysisSettings
+    excluded : list of dict, optional
+        Containment (issue 13): when given, an exception while one trial is analysed (either
+        stance, either dataset) does not stop the analysis; the trial is left out of every
+        table and a row ``subject, condition, trial, file, reason`` (``EXCLUSION_COLUMNS``) is
+        appended here, the reason naming the file and the error type ("unexpected <ErrorType>
+        while analysing <file>: <message>"; the traceback goes to the log). When None, the
+        exception propagates.
 
     Returns
     -------
@@ -527,50 +546,77 @@ def analyse_subject(ds: xr.Dataset, /, *, settings: AnalysisSettings):
     angles: dict[tuple, list] = {}
     for cond, trial in present_trials(ds):
         i, t = _slot(ds, cond, trial)
-        steps = trial_steps(ds, condition=cond, trial=trial)
-        base = {
+        meta = {
             "subject": subject,
             "condition": cond,
             "trial": trial,
             "file": str(ds["source_file"].values[i, t]),
-        } | _trial_record(ds, i, t)
-        mass = float(ds["mass_kg"].values[i, t])
-        leg = float(ds["leg_length_m"].values[i, t])
-        speed = float(np.mean(np.concatenate([s.com_vx_m_per_s for s in steps])))
-        td = {s.step: s.touchdown_s for s in steps}
-        for st in steps:
-            row = base | {"step": st.step} | stance_quantities(st, mass_kg=mass, leg_length_m=leg)
-            row["speed_m_per_s"] = speed
-            row["duty_factor"] = (
-                (row["stance_time_s"] / (2.0 * (td[0] - td[-1]))) if st.step == 0 else np.nan
+        }
+        try:
+            trial_rows, trial_angles = _analyse_trial(ds, (i, t), meta, settings)
+        except Exception as exc:  # noqa: BLE001 - containment: one trial never stops the job
+            if excluded is None:
+                raise
+            log.exception("unexpected error while analysing %s", meta["file"])
+            excluded.append(
+                meta
+                | {
+                    "reason": f"unexpected {type(exc).__name__} while analysing "
+                    f"{meta['file']}: {exc}"
+                }
             )
-            if cond in NO_VP_CONDITIONS:
-                row["vp_status"] = (
-                    "not estimated: C0 plate-2 CoP is not the foot's (block under the sheet)"
-                )
-            else:
-                row["vp_status"] = "ok"
-                for window in FIT_WINDOWS:
-                    try:
-                        vp, th_f, th_vp, spread, n_lines = stance_vp(
-                            st, dropped=settings.dropped(window), instants=settings.r2_instants
-                        )
-                    except DegenerateLinesError as exc:
-                        row["vp_status"] = f"no VP for the {window} % fit window: {exc}"
-                        continue
-                    row |= {
-                        f"vp_x_{window}_m": vp[0],
-                        f"vp_z_{window}_m": vp[1],
-                        f"vp_spread_{window}_m": spread,
-                        f"n_lines_{window}": n_lines,
-                        f"r2_trial_{window}": r_squared(th_f, th_vp),
-                    }
-                    angles.setdefault((cond, st.step, window), []).append((th_f, th_vp))
-            rows.append(row)
+            continue
+        rows += trial_rows
+        for key, pair in trial_angles:
+            angles.setdefault(key, []).append(pair)
     stances = pd.DataFrame(rows, columns=_stance_columns())
     vp = _vp_table(stances, angles, subject)
     gait = _gait_table(stances, subject)
     return stances, vp, gait
+
+
+def _analyse_trial(ds: xr.Dataset, slot: tuple[int, int], meta: dict, settings: AnalysisSettings):
+    """The stance rows of the trial at ``slot`` (condition index, trial index) and its
+    ((condition, step, fit window), angles) pairs."""
+    i, t = slot
+    cond = meta["condition"]
+    steps = trial_steps(ds, condition=cond, trial=meta["trial"])
+    base = meta | _trial_record(ds, i, t)
+    mass = float(ds["mass_kg"].values[i, t])
+    leg = float(ds["leg_length_m"].values[i, t])
+    speed = float(np.mean(np.concatenate([s.com_vx_m_per_s for s in steps])))
+    td = {s.step: s.touchdown_s for s in steps}
+    rows, angles = [], []
+    for st in steps:
+        row = base | {"step": st.step} | stance_quantities(st, mass_kg=mass, leg_length_m=leg)
+        row["speed_m_per_s"] = speed
+        row["duty_factor"] = (
+            (row["stance_time_s"] / (2.0 * (td[0] - td[-1]))) if st.step == 0 else np.nan
+        )
+        if cond in NO_VP_CONDITIONS:
+            row["vp_status"] = (
+                "not estimated: C0 plate-2 CoP is not the foot's (block under the sheet)"
+            )
+        else:
+            row["vp_status"] = "ok"
+            for window in FIT_WINDOWS:
+                try:
+                    vp, th_f, th_vp, spread, n_lines = stance_vp(
+                        st, dropped=settings.dropped(window), instants=settings.r2_instants
+                    )
+                except DegenerateLinesError as exc:
+                    row["vp_status"] = f"no VP for the {window} % fit window: {exc}"
+                    continue
+                row |= {
+                    f"vp_x_{window}_m": vp[0],
+                    f"vp_z_{window}_m": vp[1],
+                    f"vp_spread_{window}_m": spread,
+                    f"n_lines_{window}": n_lines,
+                    f"r2_trial_{window}": r_squared(th_f, th_vp),
+                }
+                angles.append(((cond, st.step, window), (th_f, th_vp)))
+        rows.append(row)
+    return rows, angles
 
 
 #: Per-trial record columns of the stance table: what preprocessing applied to the trial.
