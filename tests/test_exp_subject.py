@@ -206,19 +206,28 @@ def test_figures_render(processed, tmp_path):
 
 
 def _broken_copy(back: xr.Dataset, path) -> tuple[xr.Dataset, int]:
-    """A preprocessed file in which one V10 trial's step-0 stance has no samples (n_samples 0)."""
+    """A preprocessed file in which one V10 trial's step-0 stance has no samples (n_samples 0).
+
+    Returns the file as read back and the broken trial's number.
+    """
     bad = back.copy(deep=True)
-    i = int(np.flatnonzero(bad["condition"].values == "V10")[0])
-    bad["n_samples"].values[i, list(bad["step"].values).index(0)] = 0
+    v10 = bad.sel(condition="V10")
+    trial = int(v10["trial"].values[np.flatnonzero(v10["trial_present"].values)[0]])
+    slot = (
+        list(bad["condition"].values).index("V10"),
+        list(bad["trial"].values).index(trial),
+        list(bad["step"].values).index(0),
+    )
+    bad["n_samples"].values[slot] = 0
     write_netcdf(bad, path)
     with xr.open_dataset(path) as stored:
-        return stored.load(), i
+        return stored.load(), trial
 
 
 def test_a_trial_whose_analysis_fails_becomes_an_exclusion_row(processed, tmp_path):
     _, back, _ = processed
-    bad, i = _broken_copy(back, tmp_path / "S01.nc")
-    broken_file = str(bad["source_file"].values[i])
+    bad, trial = _broken_copy(back, tmp_path / "S01.nc")
+    broken_file = str(bad["source_file"].sel(condition="V10", trial=trial).values)
     # without a list to record into, the error propagates (nothing is dropped silently)
     with pytest.raises(IndexError):
         analyse_subject(bad, settings=AnalysisSettings())
@@ -230,12 +239,12 @@ def test_a_trial_whose_analysis_fails_becomes_an_exclusion_row(processed, tmp_pa
     assert (row["subject"], row["condition"], row["trial"], row["file"]) == (
         "S01",
         "V10",
-        int(bad["trial_number"].values[i]),
+        trial,
         broken_file,
     )
     assert row["reason"].startswith(f"unexpected IndexError while analysing {broken_file}: ")
     # the other trials are analysed as before; the broken one is in no table
-    assert len(stances) == 2 * (back.sizes["trial"] - 1)
+    assert len(stances) == 2 * (int(back["trial_present"].sum()) - 1)
     assert broken_file not in set(stances["file"])
     v10 = vp[(vp["condition"] == "V10") & (vp["dataset"] == 90)]
     assert (v10["n_trials"] == 1).all()
@@ -289,13 +298,14 @@ def test_the_virtual_point_job_records_an_analysis_failure_in_excluded_trials(
     results = tmp_path / "results"
     nc = results / "exp" / "preprocessed" / "S01.nc"
     nc.parent.mkdir(parents=True)
-    bad, i = _broken_copy(back, nc)
+    bad, trial = _broken_copy(back, nc)
     _run_virtual_point_job(results, subject_files, pre_excluded)
     table = pd.read_csv(results / "exp/excluded_trials.csv", dtype={"subject": str})
     assert list(table.columns) == EXCLUSION_COLUMNS
     assert len(table) == len(pre_excluded) + 1
     last = table.iloc[-1]
-    assert last["file"] == str(bad["source_file"].values[i]) and last["condition"] == "V10"
+    assert last["file"] == str(bad["source_file"].sel(condition="V10", trial=trial).values)
+    assert last["condition"] == "V10" and last["trial"] == trial
     assert "unexpected IndexError while analysing" in last["reason"]
     counts = pd.read_csv(results / "exp/trial_counts.csv").set_index("condition")
     assert counts.loc["V10", "n_listed"] == 2
@@ -318,7 +328,7 @@ def test_a_job_whose_analysis_fails_for_every_trial_fails_loudly(
     write_netcdf(bad, nc)
     with pytest.raises(AllTrialsExcludedError) as info:
         _run_virtual_point_job(results, subject_files, pre_excluded)
-    n_listed, n_used = len(subject_files), back.sizes["trial"]
+    n_listed, n_used = len(subject_files), int(back["trial_present"].sum())
     assert (
         f"every trial of the dataset was excluded ({n_listed} listed, 0 used, {n_listed} excluded)"
         in str(info.value)
