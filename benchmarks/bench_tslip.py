@@ -48,9 +48,9 @@ from vprun.settings import ControllerScheduleSettings, ModelSettings, StepdownSe
 from vprun.tslip.datasets import (
     drop_controller,
     fall_limits,
+    pack_stepdown,
     solve_model_base_gait,
     solver_settings,
-    stepdown_dataset,
 )
 from vprun.tslip.engine import SolverSettings, integrate_stance
 from vprun.tslip.stepdown import simulate_stepdown
@@ -70,7 +70,7 @@ def _gait(sim, base, dz, engine, n_samples=None):
         limits=fall_limits(model),
         n_samples=int(model.n_normalised) if n_samples is None else n_samples,
     )
-    ds = stepdown_dataset(run, base, model, stepdown)
+    ds = pack_stepdown(run, base, model, stepdown)
     return run, ds
 
 

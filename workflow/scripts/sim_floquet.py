@@ -6,9 +6,9 @@ from vprun.logs import script_logging
 from vprun.outputs import write_netcdf
 from vprun.provenance import netcdf_provenance
 from vprun.settings import ControllerScheduleSettings, FloquetSettings, ModelSettings
-from vprun.studies.floquet import floquet_dataset
+from vprun.studies.floquet import floquet_analysis
 from vprun.tslip.configure import drop_controller, fall_limits, solver_settings
-from vprun.tslip.datasets import base_gait_from_dataset
+from vprun.tslip.datasets import unpack_base_gait
 
 with script_logging(snakemake.log[0]) as log:
     sim = snakemake.params.sim
@@ -16,9 +16,9 @@ with script_logging(snakemake.log[0]) as log:
     schedule = ControllerScheduleSettings.from_config(sim["controller"])
     fl = FloquetSettings.from_config(sim["floquet"])
     with xr.open_dataset(snakemake.input.base) as ds:
-        base = base_gait_from_dataset(ds.load(), model)
+        base = unpack_base_gait(ds.load(), model)
     ctrl = drop_controller(schedule, float(fl.gain_dz_m))
-    out = floquet_dataset(
+    out = floquet_analysis(
         base,
         ctrl,
         settings=solver_settings(model),

@@ -12,7 +12,7 @@ from vprun.settings import (
     TerrainSettings,
 )
 from vprun.tslip.configure import drop_controller, fall_limits, solver_settings
-from vprun.tslip.datasets import base_gait_from_dataset, stepdown_dataset
+from vprun.tslip.datasets import pack_stepdown, unpack_base_gait
 from vprun.tslip.stepdown import simulate_stepdown
 
 with script_logging(snakemake.log[0]) as log:
@@ -23,7 +23,7 @@ with script_logging(snakemake.log[0]) as log:
     t = TerrainSettings.from_config(sim["terrain"])
     dz = float(t.pothole_dz_m)
     with xr.open_dataset(snakemake.input.base) as ds:
-        base = base_gait_from_dataset(ds.load(), model)
+        base = unpack_base_gait(ds.load(), model)
     run = simulate_stepdown(
         base,
         dz=dz,
@@ -45,7 +45,7 @@ with script_logging(snakemake.log[0]) as log:
         run.failed_step,
     )
     write_netcdf(
-        stepdown_dataset(run, base, model, stepdown),
+        pack_stepdown(run, base, model, stepdown),
         snakemake.output.nc,
         provenance=netcdf_provenance(sim),
     )

@@ -23,8 +23,8 @@ with script_logging(snakemake.log[0]):
     for name, keys in snakemake.params.figures.items():
         fig = make_figure(
             name,
-            {key: data[key] for key in keys},
-            stepdown=stepdown,
-            claims=claims if "claims" in keys else None,
+            stepdown_settings=stepdown,
+            claims_settings=claims if "claims" in keys else None,
+            **{key: data[key] for key in keys},
         )
         save_figure(fig, [snakemake.output[f"{name}_png"], snakemake.output[f"{name}_pdf"]])

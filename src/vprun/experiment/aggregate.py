@@ -59,8 +59,11 @@ def trial_counts(
     return out.sort_values(["subject", "condition"], kind="stable").reset_index(drop=True)
 
 
-def mean_grf_curves(datasets: Sequence[xr.Dataset], /, *, conditions: Sequence[str], step: int = 0):
+def mean_grf_curves(subjects: Sequence[xr.Dataset], /, *, conditions: Sequence[str], step: int = 0):
     """Per-subject mean normalised GRF [x, z] (BW) of one step per condition.
+
+    ``subjects``: preprocessed subjects (``results/exp/preprocessed/{subject}.nc``); padding slots
+    (``trial_present`` 0) are left out.
 
     Returns
     -------
@@ -69,16 +72,19 @@ def mean_grf_curves(datasets: Sequence[xr.Dataset], /, *, conditions: Sequence[s
     """
     phase = None
     curves: dict[str, list] = {c: [] for c in conditions}
-    for ds in datasets:
-        if ds.sizes.get("trial", 0) == 0:
+    for ds in subjects:
+        if int(ds["trial_present"].sum()) == 0:
             continue
         phase = ds["phase"].values
         for c in conditions:
-            sel = ds["condition"].values == c
+            if c not in ds.indexes["condition"]:
+                continue
+            sel = ds["trial_present"].sel(condition=c).values.astype(bool)
             if not sel.any():
                 continue
-            gx = ds["norm_grf_x_bw"].sel(step=step).values[sel].mean(axis=0)
-            gz = ds["norm_grf_z_bw"].sel(step=step).values[sel].mean(axis=0)
+            at = {"condition": c, "step": step}
+            gx = ds["norm_grf_x_bw"].sel(at).values[sel].mean(axis=0)
+            gz = ds["norm_grf_z_bw"].sel(at).values[sel].mean(axis=0)
             curves[c].append(np.vstack([gx, gz]))
     if phase is None:
         raise ValueError("no subject has any usable trial")

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping
-
 import numpy as np
 import pandas as pd
 import xarray as xr
@@ -250,21 +248,18 @@ FIGURES = {
 
 def make_figure(
     name: str,
-    data: Mapping[str, xr.Dataset | pd.DataFrame],
-    /,
     *,
-    stepdown: StepdownSettings | None = None,
-    claims: ClaimsSettings | None = None,
+    stepdown_settings: StepdownSettings | None = None,
+    claims_settings: ClaimsSettings | None = None,
+    **data: xr.Dataset | pd.DataFrame,
 ):
-    """Figure ``name`` (a key of :data:`FIGURES`) from the files it plots.
+    """Figure ``name`` (a key of :data:`FIGURES`) from the files it plots (keyword = input key).
 
-    ``data`` maps the workflow's input keys (``kvp_scan``, ``sweep``, ``floquet``,
-    ``stability_map``: datasets; ``claims``: the recovery-claims table) to the loaded files.
-    ``sim_kvp_scan`` needs ``stepdown`` (its steps per gait), ``sim_claims`` needs ``claims``
-    (the settings of the claims check, not the table).
+    ``sim_kvp_scan`` needs ``stepdown_settings`` (its steps per gait), ``sim_claims``
+    ``claims_settings``.
     """
     if name not in FIGURES:
         raise ValueError(f"unknown study figure {name!r}; known: {sorted(FIGURES)}")
-    fig = FIGURES[name](dict(data), stepdown=stepdown, claims=claims)
+    fig = FIGURES[name](data, stepdown=stepdown_settings, claims=claims_settings)
     fig.tight_layout()
     return fig
