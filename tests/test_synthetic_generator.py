@@ -461,12 +461,12 @@ def test_compiled_stance_integration_equals_solve_ivp_bit_for_bit(scatter):
 def test_a_trial_from_the_compiled_path_is_the_reference_trial(monkeypatch):
     import functools
 
-    import vprun.synthetic.generate as generate
+    import vprun.synthetic.steps as steps
 
     subject = draw_subjects(SMALL)[1]
     fast = generate_trial(subject, "C10", 2, settings=SMALL, subject_index=1)
     monkeypatch.setattr(
-        generate, "simulate_stance", functools.partial(simulate_stance, compiled=False)
+        steps, "simulate_stance", functools.partial(simulate_stance, compiled=False)
     )
     ref = generate_trial(subject, "C10", 2, settings=SMALL, subject_index=1)
     for name in ("markers", "com_analog", "grf", "plate_cop", "plate_signals"):
