@@ -216,7 +216,11 @@ def main() -> None:
                 print("manifests differ:\n" + "\n".join(diff[:40]), file=sys.stderr)
             shutil.rmtree(other)
         loads["before_noop"] = _load()
-        noops = [_snakemake(work) for _ in range(3)]
+        noops, noop_cpu = [], []
+        for _ in range(3):
+            c0 = _cpu_children()
+            noops.append(_snakemake(work))
+            noop_cpu.append(_cpu_children() - c0)
         loads["after_noop"] = _load()
         cfg = yaml.safe_load((work / "config" / "config.yaml").read_text())
         k_vp = cfg["simulation"]["controller"]["k_vp"]
@@ -224,7 +228,9 @@ def main() -> None:
             yaml.safe_dump({"simulation": {"controller": {"k_vp": k_vp * 1.1}}})
         )
         loads["before_k_vp"] = _load()
+        c0 = _cpu_children()
         rerun = _snakemake(work, "--configfile", "config/config.yaml", "kvp.yaml")
+        rerun_cpu = _cpu_children() - c0
         loads["after_k_vp"] = _load()
     record = {
         "date_utc": datetime.datetime.now(datetime.UTC).strftime("%Y-%m-%d %H:%M"),
@@ -234,6 +240,7 @@ def main() -> None:
         "clean_build_cpu_target_s": 80,
         "noop_rerun_s": round(min(noops), 2),
         "noop_reruns_s": [round(v, 2) for v in noops],
+        "noop_reruns_cpu_s": [round(v, 2) for v in noop_cpu],
         "noop_rerun_target_s": 2,
         "scontrol_installed": shutil.which("scontrol") is not None,
         "slurm_executor_plugin_installed": importlib.util.find_spec(
@@ -242,6 +249,7 @@ def main() -> None:
         is not None,
         "load_average_1min": loads,
         "k_vp_rerun_s": round(rerun, 2),
+        "k_vp_rerun_cpu_s": round(rerun_cpu, 2),
         "k_vp_rerun_target_s": 60,
         "two_clean_builds_identical_manifests": identical,
         "cores": 2,

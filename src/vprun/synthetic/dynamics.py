@@ -4,8 +4,10 @@ During a stance the vertical GRF follows a prescribed shape plus an impact
 transient; the horizontal GRF makes the force point from the CoP to the
 virtual point VP = CoM + (vp_x, vp_z) (gravity-aligned frame), rotated by a
 smooth scatter angle delta(s). The CoM obeys m a = GRF + m g, integrated with
-:func:`scipy.integrate.solve_ivp` with that (state-dependent) force. Flight is
-ballistic (closed form).
+scipy's LSODA with that (state-dependent) force: a compiled right-hand side through a lean
+driver (:func:`simulate_stance`), which gives the same bits as the plain-Python right-hand side
+through :func:`scipy.integrate.solve_ivp` (kept as the reference). Flight is ballistic (closed
+form).
 
 The scatter is shaped so that the least-squares VP of the scattered lines of
 the 90 % fit window is exactly the model VP (:func:`shape_scatter`): random
@@ -310,10 +312,12 @@ _SQUARE = 2.0
 
 
 @njit(cache=True)
-def _stance_rhs(
-    t, y, p, b, w, square
-):  # pragma: no cover - compiled; tests compare it with the reference
-    """Compiled :func:`stance_rhs_python`: ``(vx, vz, ax, az)`` at time ``t`` (s), state ``y``."""
+def _stance_rhs(t, y, p, b, w, square):
+    """Compiled :func:`stance_rhs_python`: ``(vx, vz, ax, az)`` at time ``t`` (s), state ``y``.
+
+    ``p, b, w`` from :func:`_stance_parameters`, ``square`` = :data:`_SQUARE`. Tests check that it
+    gives the bits of the reference.
+    """
     t_td, dur, amp, kappa = p[0], p[1], p[2], p[3]
     cx0, travel, cz, vpx, vpz = p[4], p[5], p[6], p[7], p[8]
     imp, tau, imp_angle, imp_swing, notch, m = p[9], p[10], p[11], p[12], p[13], p[14]
