@@ -2,7 +2,9 @@
 
 The experiment (GRF lines of a measured stance), the synthetic generator (the VP its analysis
 will find) and the TSLIP model (the VP of a simulated stance) all call
-:func:`vp_least_squares`, with one array layout: one row per line, columns (x, z).
+:func:`vp_least_squares`, with one array layout: one row per line, columns (x, z);
+:func:`vp_least_squares_batch` is the same estimator over a stack of line sets (one call for
+all steps of a simulated gait), with the same numerical result.
 It lives at the top of the package because the experimental and the simulation halves never
 import each other.
 """
@@ -11,7 +13,12 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["DegenerateLinesError", "unit_directions", "vp_least_squares"]
+__all__ = [
+    "DegenerateLinesError",
+    "unit_directions",
+    "vp_least_squares",
+    "vp_least_squares_batch",
+]
 
 
 class DegenerateLinesError(ValueError):
@@ -82,3 +89,65 @@ def vp_least_squares(points, directions, /) -> np.ndarray:
             f"(smallest eigenvalue {eig[0]:.3g} for {p.shape[0]} lines)"
         )
     return np.linalg.solve(a, b) + centre
+
+
+def vp_least_squares_batch(points, directions, /) -> np.ndarray:
+    """:func:`vp_least_squares` of a stack of line sets, in one vectorised call.
+
+    Item ``k`` is the line set ``points[k]``, ``directions[k]`` (all items with the same number
+    of lines). Each item goes through the same operations as :func:`vp_least_squares`, in the
+    same order (the reductions run over the line axis of each item), so the result equals the
+    item-by-item one; ``tests/test_exp_virtual_point.py`` checks that.
+
+    Parameters
+    ----------
+    points : array_like, shape (k, n, 2)
+        A point on each line of each item (m), (x, z).
+    directions : array_like, shape (k, n, 2)
+        Direction of each line, any length.
+
+    Returns
+    -------
+    numpy.ndarray, shape (k, 2)
+        The VP (x, z) of each item, same frame and unit as ``points``.
+
+    Raises
+    ------
+    DegenerateLinesError
+        As :func:`vp_least_squares`, for the first item whose lines are degenerate (the message
+        names the item).
+    """
+    p = np.asarray(points, dtype=float)
+    d = np.asarray(directions, dtype=float)
+    if p.ndim != 3 or p.shape[2] != 2 or d.shape != p.shape:
+        raise ValueError(
+            f"points and directions must both have shape (k, n, 2), got {p.shape} and {d.shape}"
+        )
+    n = p.shape[1]
+    if p.shape[0] == 0:
+        return np.empty((0, 2))
+    if n < 2:
+        raise DegenerateLinesError(f"a virtual point needs at least 2 lines, got {n}")
+    finite = np.all(np.isfinite(p), axis=(1, 2)) & np.all(np.isfinite(d), axis=(1, 2))
+    if not finite.all():
+        k = int(np.argmin(finite))
+        raise DegenerateLinesError(f"force lines contain non-finite values (item {k})")
+    norm = np.linalg.norm(d, axis=2)
+    if np.any(norm == 0):
+        k = int(np.argmax(np.any(norm == 0, axis=1)))
+        raise DegenerateLinesError(f"force lines need finite, non-zero directions (item {k})")
+    u = d / norm[:, :, None]
+    centre = p.mean(axis=1)
+    q = p - centre[:, None, :]
+    proj = np.eye(2)[None, None, :, :] - u[:, :, :, None] * u[:, :, None, :]
+    a = proj.sum(axis=1)
+    b = np.einsum("knij,knj->ki", proj, q)
+    eig = np.linalg.eigvalsh(a)
+    bad = eig[:, 0] < _MIN_RELATIVE_EIGENVALUE * n
+    if bad.any():
+        k = int(np.argmax(bad))
+        raise DegenerateLinesError(
+            "force lines are (nearly) parallel: no unique virtual point "
+            f"(item {k}: smallest eigenvalue {eig[k, 0]:.3g} for {n} lines)"
+        )
+    return np.linalg.solve(a, b[:, :, None])[:, :, 0] + centre

@@ -30,7 +30,7 @@ import numpy as np
 
 from vprun.tslip.gait import StepResult
 from vprun.tslip.model import TSLIPParams, stance_outputs_stacked
-from vprun.virtual_point import vp_least_squares
+from vprun.virtual_point import vp_least_squares, vp_least_squares_batch
 
 __all__ = [
     "STEP_VARIABLES",
@@ -39,6 +39,7 @@ __all__ = [
     "step_quantities",
     "stance_series",
     "vp_least_squares_hip",
+    "vp_least_squares_hip_batch",
 ]
 
 #: name -> (units, long_name) of the per-step scalars
@@ -111,6 +112,62 @@ def vp_least_squares_hip(
     pz = out["foot_z"][keep] - hz[keep]
     sol = vp_least_squares(np.column_stack([px, pz]), np.column_stack([fx[keep], fz[keep]]))
     return float(sol[0]), float(sol[1])
+
+
+def vp_least_squares_hip_batch(
+    samples: np.ndarray,
+    grf_x: np.ndarray,
+    grf_z: np.ndarray,
+    foot: np.ndarray,
+    *,
+    r_hc: float,
+) -> np.ndarray:
+    """:func:`vp_least_squares_hip` of many stances at once (the same numbers, row by row).
+
+    Parameters
+    ----------
+    samples : array (k, n, >= 3)
+        Stance states of ``k`` steps at ``n`` samples (x, z, theta first; m, rad).
+    grf_x, grf_z : array (k, n)
+        GRF at the samples (N).
+    foot : array (k, 2)
+        Foot position (x, z) of each step (m).
+    r_hc : float
+        Hip-to-CoM distance (m).
+
+    Returns
+    -------
+    numpy.ndarray (k, 2)
+        VP (x, z) relative to the hip, hip-centred non-rotating frame (m).
+
+    Notes
+    -----
+    Steps whose lines of zero force (skipped, as in :func:`vp_least_squares_hip`) sit at the
+    same samples are solved together by :func:`vprun.virtual_point.vp_least_squares_batch`; a
+    gait has one or two such patterns (touch-down, and take-off when its force is zero).
+    """
+    samples = np.asarray(samples, dtype=float)
+    k = samples.shape[0]
+    out = np.empty((k, 2))
+    if k == 0:
+        return out
+    hx = samples[..., 0] + r_hc * np.sin(samples[..., 2])
+    hz = samples[..., 1] - r_hc * np.cos(samples[..., 2])
+    norm = np.hypot(grf_x, grf_z)
+    keep = norm > 1e-9 * np.maximum(norm.max(axis=1), 1.0)[:, None]
+    patterns, group = np.unique(keep, axis=0, return_inverse=True)
+    group = group.reshape(-1)
+    for g, pattern in enumerate(patterns):
+        rows = np.flatnonzero(group == g)
+        cols = np.flatnonzero(pattern)
+        # foot relative to the hip at each kept sample
+        px = foot[rows, 0][:, None] - hx[np.ix_(rows, cols)]
+        pz = foot[rows, 1][:, None] - hz[np.ix_(rows, cols)]
+        out[rows] = vp_least_squares_batch(
+            np.stack([px, pz], axis=-1),
+            np.stack([grf_x[np.ix_(rows, cols)], grf_z[np.ix_(rows, cols)]], axis=-1),
+        )
+    return out
 
 
 def _refined_max(values: np.ndarray) -> np.ndarray:
@@ -264,18 +321,10 @@ def gait_quantities(
         defl = _refined_max(l0 - leg)
         q["leg_deflection_m"][sampled] = defl
         q["spring_energy_max_j"][sampled] = 0.5 * k_leg * defl * defl
-        # one call of the package's VP estimator per step (its checks reject degenerate lines)
-        for row, i in enumerate(sampled):
-            q["vp_hip_x_m"][i], q["vp_hip_z_m"][i] = vp_least_squares_hip(
-                y[row],
-                {
-                    "grf_x": gx[row],
-                    "grf_z": gz[row],
-                    "foot_x": np.full(n_samples, fxy[row, 0]),
-                    "foot_z": np.full(n_samples, fxy[row, 1]),
-                },
-                r_hc=params.hip_to_com_m,
-            )
+        # the package's VP estimator, batched over the steps (the same result as step by step)
+        vp = vp_least_squares_hip_batch(y, gx, gz, fxy, r_hc=params.hip_to_com_m)
+        q["vp_hip_x_m"][sampled] = vp[:, 0]
+        q["vp_hip_z_m"][sampled] = vp[:, 1]
     return q, series
 
 
