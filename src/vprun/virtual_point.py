@@ -132,16 +132,29 @@ def vp_least_squares_batch(points, directions, /) -> np.ndarray:
     if not finite.all():
         k = int(np.argmin(finite))
         raise DegenerateLinesError(f"force lines contain non-finite values (item {k})")
-    norm = np.linalg.norm(d, axis=2)
+    # line axis first: every sum over the lines is then one sequential pass over contiguous
+    # rows, in the order vp_least_squares sums them (numpy adds rows of an axis-0 reduction one
+    # after the other), so the results are the same bits, at a fraction of the cost
+    p = np.ascontiguousarray(p.transpose(1, 0, 2))
+    d = np.ascontiguousarray(d.transpose(1, 0, 2))
+    sq = d * d
+    norm = np.sqrt(sq[..., 0] + sq[..., 1])  # numpy.linalg.norm(d, axis=1) of one item
     if np.any(norm == 0):
-        k = int(np.argmax(np.any(norm == 0, axis=1)))
+        k = int(np.argmax(np.any(norm == 0, axis=0)))
         raise DegenerateLinesError(f"force lines need finite, non-zero directions (item {k})")
-    u = d / norm[:, :, None]
-    centre = p.mean(axis=1)
-    q = p - centre[:, None, :]
-    proj = np.eye(2)[None, None, :, :] - u[:, :, :, None] * u[:, :, None, :]
-    a = proj.sum(axis=1)
-    b = np.einsum("knij,knj->ki", proj, q)
+    u = d / norm[..., None]
+    centre = p.sum(axis=0) / n  # numpy's mean: the sum, divided by the count
+    q = p - centre[None]
+    ux, uz = u[..., 0], u[..., 1]
+    proj = np.empty((n, p.shape[1], 2, 2))  # I - u u^T
+    proj[..., 0, 0] = 1.0 - ux * ux
+    proj[..., 0, 1] = 0.0 - ux * uz
+    proj[..., 1, 0] = 0.0 - uz * ux
+    proj[..., 1, 1] = 1.0 - uz * uz
+    a = proj.sum(axis=0)
+    # b = sum_n P_n q_n, summed as einsum("nij,nj->i") of vp_least_squares does (each line's
+    # two products added, then the lines in order)
+    b = (proj[..., 0] * q[..., None, 0] + proj[..., 1] * q[..., None, 1]).sum(axis=0)
     eig = np.linalg.eigvalsh(a)
     bad = eig[:, 0] < _MIN_RELATIVE_EIGENVALUE * n
     if bad.any():

@@ -308,9 +308,10 @@ def stepdown_dataset(run: GaitRun, base: BaseGait, sim: Mapping[str, Any]) -> xr
         {"units": "m", "long_name": "ground height of the step's contact"},
     )
     coords.pop("component")
-    ds = xr.Dataset(data_vars=v, coords=coords)
-    # the states, one variable per component: the layout of outputs.split_components, added in
-    # one step (splitting the finished dataset copies it once per component, 18 times)
+    # one Dataset construction (each assign merges and copies the whole dataset again), in the
+    # files' variable order: the data variables, the coordinates, then the states
+    v.update(coords)
+    # the states, one variable per component: the layout of outputs.split_components
     parts = {}
     for key, label in (
         ("apex", "apex state at the start of the step"),
@@ -323,7 +324,8 @@ def stepdown_dataset(run: GaitRun, base: BaseGait, sim: Mapping[str, Any]) -> xr
                 states[key][:, i].copy(),
                 {"units": _COMPONENT_UNITS[comp], "long_name": f"{label}: {comp}"},
             )
-    ds = ds.assign(parts)
+    v.update(parts)
+    ds = xr.Dataset(data_vars=v)
     ds.attrs.update(
         title=f"TSLIP gait over a terrain step of {run.dz:+.2f} m ({run.terrain})",
         terrain=run.terrain,

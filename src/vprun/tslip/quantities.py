@@ -155,11 +155,12 @@ def vp_least_squares_hip_batch(
     hz = samples[..., 1] - r_hc * np.cos(samples[..., 2])
     norm = np.hypot(grf_x, grf_z)
     keep = norm > 1e-9 * np.maximum(norm.max(axis=1), 1.0)[:, None]
-    patterns, group = np.unique(keep, axis=0, return_inverse=True)
-    group = group.reshape(-1)
-    for g, pattern in enumerate(patterns):
-        rows = np.flatnonzero(group == g)
-        cols = np.flatnonzero(pattern)
+    groups: dict[bytes, list[int]] = {}
+    for row, key in enumerate(np.packbits(keep, axis=1)):
+        groups.setdefault(key.tobytes(), []).append(row)
+    for members in groups.values():
+        rows = np.array(members)
+        cols = np.flatnonzero(keep[members[0]])
         # foot relative to the hip at each kept sample
         px = foot[rows, 0][:, None] - hx[np.ix_(rows, cols)]
         pz = foot[rows, 1][:, None] - hz[np.ix_(rows, cols)]
