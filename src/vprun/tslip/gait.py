@@ -15,7 +15,7 @@ import numpy as np
 from scipy.optimize import least_squares
 
 from vprun.tslip.engine import SolverSettings, integrate_stance
-from vprun.tslip.kernels import N_STATE, _leg_and_grf
+from vprun.tslip.kernels import N_STATE, leg_checks_nb
 from vprun.tslip.model import (
     FallLimits,
     TSLIPParams,
@@ -136,7 +136,8 @@ def step(
         theta_vp=float(theta_vp),
         z_ground=float(z_ground),
     )
-    if not np.all(np.isfinite(apex)) or not math.isfinite(theta_l) or not math.isfinite(theta_vp):
+    finite = all(math.isfinite(v) for v in apex.tolist())  # cheaper than numpy on 6 values
+    if not finite or not math.isfinite(theta_l) or not math.isfinite(theta_vp):
         return StepResult("solver_failure", "non_finite_state", **base)
     if apex[1] - z_ground < limits.min_com_height_m:
         return StepResult("fall", "com_too_low", **base)
@@ -156,7 +157,7 @@ def step(
     )
     y0 = np.zeros(N_STATE)
     y0[:6] = td
-    ll, ld, fa, gx, gz, tau, phid, uw = _leg_and_grf(y0, p)
+    ld, uw = leg_checks_nb(y0, p)
     base.update(t_flight_down=t_td, touchdown=td, foot=(xf, zf), stance_params=p)
     if not ld < 0.0:
         return StepResult("fall", "leg_not_compressing_at_touchdown", **base)

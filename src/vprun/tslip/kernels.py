@@ -68,6 +68,7 @@ __all__ = [
     "stance_outputs_stacked_nb",
     "stance_nb",
     "touchdown_root_nb",
+    "leg_checks_nb",
 ]
 
 N_STATE = 10
@@ -787,6 +788,17 @@ def stance_outputs_stacked_nb(y, p, out):
     """:func:`stance_outputs_nb` for stacked steps: ``y`` (k, n, 10), ``p`` (k, 16), ``out`` (k, n, 8)."""
     for s in range(y.shape[0]):
         stance_outputs_nb(y[s], p[s], out[s])
+
+
+@njit(cache=True)
+def leg_checks_nb(y, p):
+    """Leg speed (m/s) and the projection of foot -> VP on the leg (m) at a stance state.
+
+    The two touch-down checks of a step (leg compressing, GRF direction defined), compiled:
+    :func:`_leg_and_grf` run from Python costs several microseconds per step.
+    """
+    ll, ld, fa, gx, gz, tau, phid, uw = _leg_and_grf(y, p)
+    return ld, uw
 
 
 # ----------------------------------------------------------------------------- flight
