@@ -10,8 +10,15 @@ import pytest
 from vprun.tslip.datasets import apex_deviations
 from vprun.tslip.gait import step, trunk_excursion
 from vprun.tslip.model import TSLIPParams, stance_outputs
-from vprun.tslip.quantities import STEP_VARIABLES, gait_quantities, step_quantities
+from vprun.tslip.quantities import (
+    STEP_VARIABLES,
+    gait_quantities,
+    step_quantities,
+    vp_least_squares_hip,
+    vp_least_squares_hip_batch,
+)
 from vprun.tslip.stepdown import apex_deviation
+from vprun.virtual_point import DegenerateLinesError
 
 PRM = TSLIPParams()
 APEX = np.array([0.0, 1.043, -0.177, 5.0, 0.0, 0.419])
@@ -84,3 +91,50 @@ def test_apex_deviations_equal_the_per_step_definition():
         for a, z in zip(apexes, grounds, strict=True)
     ]
     np.testing.assert_allclose(got, want, rtol=1e-15, atol=0)
+
+
+def _hip_vp_step_by_step(steps_ok, gx, gz):
+    out = []
+    for k, res in enumerate(steps_ok):
+        n = res.samples.shape[0]
+        lines = {
+            "grf_x": gx[k],
+            "grf_z": gz[k],
+            "foot_x": np.full(n, res.foot[0]),
+            "foot_z": np.full(n, res.foot[1]),
+        }
+        out.append(vp_least_squares_hip(res.samples, lines, r_hc=PRM.hip_to_com_m))
+    return np.array(out)
+
+
+def test_batched_hip_vp_equals_the_per_step_estimator(steps):
+    done = steps[:3]
+    y = np.stack([s.samples for s in done])
+    outs = [stance_outputs(s.samples, s.stance_params) for s in done]
+    gx = np.stack([o["grf_x"] for o in outs])
+    gz = np.stack([o["grf_z"] for o in outs])
+    # different zero-force patterns in one call: a step whose take-off sample also has no force,
+    # and one with a zero-force sample inside the stance
+    gx[1, -1] = gz[1, -1] = 0.0
+    gx[2, 40] = gz[2, 40] = 0.0
+    foot = np.array([s.foot for s in done])
+    got = vp_least_squares_hip_batch(y, gx, gz, foot, r_hc=PRM.hip_to_com_m)
+    want = _hip_vp_step_by_step(done, gx, gz)
+    np.testing.assert_array_equal(got, want)
+    # and the gait's rows are these values
+    q, _ = gait_quantities(done, PRM)
+    plain = _hip_vp_step_by_step(
+        done,
+        np.stack([o["grf_x"] for o in outs]),
+        np.stack([o["grf_z"] for o in outs]),
+    )
+    np.testing.assert_array_equal(np.column_stack([q["vp_hip_x_m"], q["vp_hip_z_m"]]), plain)
+
+
+def test_batched_hip_vp_rejects_parallel_force_lines(steps):
+    res = steps[0]
+    y = res.samples[None]
+    n = y.shape[1]
+    gx, gz = np.full((1, n), 100.0), np.full((1, n), 800.0)  # one direction: parallel lines
+    with pytest.raises(DegenerateLinesError, match="parallel"):
+        vp_least_squares_hip_batch(y, gx, gz, np.array([res.foot]), r_hc=PRM.hip_to_com_m)
