@@ -16,7 +16,11 @@ Times, in one run:
   max over the six components ``x, z, theta, xdot, zdot, thetadot``; and, as the floor of
   that reference, the same difference between it and the fast engine at 1e-14;
 * the 1-minute load average before and after (the machine is shared; times are the best of
-  several repetitions).
+  several repetitions), and the CPU time (``time.process_time``) beside each wall time: the
+  whole gait (``engine_cpu_s``, ``baseline_cpu_s``, ``speedup_cpu``) and its two parts, the core
+  simulation (``engine_core_s``, ``simulate_stepdown``) and the post-processing
+  (``engine_postprocess_s``, ``stepdown_dataset``: per-step quantities, the 101-sample series
+  and the NetCDF-ready dataset), each the best of the repetitions on its own.
 
 * with ``--sweep``: a 1,000-gait sweep (50 drops x 4 VP radii x 5 gains) built by
   ``snakemake -c2 results/sim/sweep.nc`` in a temporary copy of the workflow (target <= 60 s),
@@ -57,7 +61,11 @@ from vprun.tslip.stepdown import simulate_stepdown
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def _gait(sim, base, dz, engine, n_samples=None):
+def _gait(sim, base, dz, engine, n_samples=None, times=None):
+    """One gait with its dataset; ``times`` (a dict) receives the wall and CPU time (s) of the
+    core simulation (``core_s``, ``core_cpu_s``) and of the post-processing (``post_s``,
+    ``post_cpu_s``)."""
+    t0, c0 = time.perf_counter(), time.process_time()
     run = simulate_stepdown(
         base,
         dz=dz,
@@ -67,7 +75,11 @@ def _gait(sim, base, dz, engine, n_samples=None):
         limits=limits_from_config(sim),
         n_samples=int(sim["n_normalised"]) if n_samples is None else n_samples,
     )
+    t1, c1 = time.perf_counter(), time.process_time()
     ds = stepdown_dataset(run, base, sim)
+    if times is not None:
+        t2, c2 = time.perf_counter(), time.process_time()
+        times.update(core_s=t1 - t0, core_cpu_s=c1 - c0, post_s=t2 - t1, post_cpu_s=c2 - c1)
     return run, ds
 
 
@@ -164,22 +176,27 @@ def main() -> None:
     warm = time.perf_counter() - t0
 
     engine_s = engine_cpu_s = float("inf")
+    parts: dict[str, float] = {}
     for _ in range(args.repeat):  # best of several (the machine is shared)
         t0, c0 = time.perf_counter(), time.process_time()
-        run, _ = _gait(sim, base, -0.1, "fast")
+        times: dict[str, float] = {}
+        run, _ = _gait(sim, base, -0.1, "fast", times=times)
         engine_s = min(engine_s, time.perf_counter() - t0)
         engine_cpu_s = min(engine_cpu_s, time.process_time() - c0)
+        for key, value in times.items():  # each part's best on its own
+            parts[key] = min(parts.get(key, float("inf")), value)
     n_stance = sum(1 for s in run.steps if s.ok)
     rhs_samples = sum(s.n_rhs for s in run.steps) / n_stance
     run0, _ = _gait(sim, base, -0.1, "fast", n_samples=0)
     rhs_fast = sum(s.n_rhs for s in run0.steps) / sum(1 for s in run0.steps if s.ok)
     errors = takeoff_errors(run, sim)
 
-    baseline_s = float("inf")
+    baseline_s = baseline_cpu_s = float("inf")
     for _ in range(2):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         run_ref, _ = _gait(sim, base, -0.1, "reference")
         baseline_s = min(baseline_s, time.perf_counter() - t0)
+        baseline_cpu_s = min(baseline_cpu_s, time.process_time() - c0)
     rhs_ref = sum(s.n_rhs for s in run_ref.steps) / sum(1 for s in run_ref.steps if s.ok)
     dev = max(
         float(abs(a.next_apex - b.next_apex).max())
@@ -198,6 +215,12 @@ def main() -> None:
         "baseline_s": round(baseline_s, 4),
         "speedup": round(baseline_s / engine_s, 2),
         "engine_cpu_s": round(engine_cpu_s, 4),
+        "engine_core_s": round(parts["core_s"], 4),
+        "engine_core_cpu_s": round(parts["core_cpu_s"], 4),
+        "engine_postprocess_s": round(parts["post_s"], 4),
+        "engine_postprocess_cpu_s": round(parts["post_cpu_s"], 4),
+        "speedup_cpu": round(baseline_cpu_s / engine_cpu_s, 2),
+        "baseline_cpu_s": round(baseline_cpu_s, 4),
         "rhs_evals_per_stance": round(rhs_fast, 1),
         "rhs_evals_per_stance_with_samples": round(rhs_samples, 1),
         "rhs_evals_per_stance_baseline": round(rhs_ref, 1),
