@@ -37,6 +37,8 @@ def test_batch_equals_item_by_item_on_random_lines(n_lines, scale):
     assert got.shape == (len(keep), 2)
     np.testing.assert_allclose(got, ref, rtol=1e-12, atol=1e-12 * scale)
     np.testing.assert_array_equal(got, ref)  # the same operations in the same order
+    # a stack of one (the layout of a single step) too
+    np.testing.assert_array_equal(vp_least_squares_batch(p[:1], d[:1]), ref[:1])
 
 
 def test_batch_recovers_a_common_point_exactly_enough():

@@ -17,9 +17,9 @@ Definitions (see config/README.md, "Simulation"):
   in the non-rotating frame centred at the hip (as the experiment estimates it).
 
 All steps of a gait are processed at once (:func:`gait_quantities`: one compiled call for the
-GRF and leg outputs of every sample, the rest vectorised over steps), so post-processing a gait
-costs less than simulating it; :func:`step_quantities` and :func:`stance_series` are its
-one-step rows.
+GRF and leg outputs of every sample, the VP of every step in one batched least-squares call,
+the rest vectorised over steps), so post-processing a gait costs less than simulating it;
+:func:`step_quantities` and :func:`stance_series` are its one-step rows.
 """
 
 from __future__ import annotations
