@@ -171,6 +171,14 @@ def vp_least_squares_hip_batch(
     return out
 
 
+def _as_slice(index: np.ndarray) -> np.ndarray | slice:
+    """``index`` (ascending row numbers) as a slice when the rows are consecutive (as in a gait
+    without failed steps): the same rows, without fancy indexing's copies."""
+    if index.size and index[-1] - index[0] + 1 == index.size:
+        return slice(int(index[0]), int(index[-1]) + 1)
+    return index
+
+
 def _refined_max(values: np.ndarray) -> np.ndarray:
     """Row maxima, each interior one refined by the parabola through it and its neighbours."""
     values = np.atleast_2d(values)
@@ -252,8 +260,8 @@ def gait_quantities(
     ok = np.array([s.ok for s in steps])
     if not ok.any():
         return q, series
-    idx = rows[ok]
-    done = [steps[i] for i in idx]
+    idx = _as_slice(rows[ok])
+    done = [steps[i] for i in rows[ok]]
     td = np.array([s.touchdown for s in done])
     to = np.array([s.takeoff for s in done])
     gxs = np.array([s.grf_x_zero_state for s in done])
@@ -289,15 +297,16 @@ def gait_quantities(
     q["hip_work_neg_j"][idx] = w_hip - w_pos
     q["energy_change_j"][idx] = _energy(np.array([s.next_apex for s in done]), params) - e_apex[idx]
     # quantities from the stance samples: steps with the common number of samples
-    sampled = [i for i in idx if steps[i].samples.shape[0] == n_samples]
+    sampled = [i for i in rows[ok] if steps[i].samples.shape[0] == n_samples]
     if n_samples == 0 or not sampled:
         return q, series
-    sampled = np.array(sampled)
-    y = np.stack([steps[i].samples for i in sampled])
-    out = stance_outputs_stacked(y, np.stack([steps[i].stance_params for i in sampled]))
+    sampled_rows = sampled
+    sampled = _as_slice(np.array(sampled_rows))
+    y = np.stack([steps[i].samples for i in sampled_rows])
+    out = stance_outputs_stacked(y, np.stack([steps[i].stance_params for i in sampled_rows]))
     gx, gz, leg = out["grf_x"], out["grf_z"], out["leg_length"]
     th = y[..., 2]
-    zg = np.array([steps[i].z_ground for i in sampled])[:, None]
+    zg = np.array([steps[i].z_ground for i in sampled_rows])[:, None]
     fxy = foot[sampled]
     series["com_x_m"][sampled] = y[..., 0] - fxy[:, :1]
     series["com_z_m"][sampled] = y[..., 1] - zg
