@@ -138,3 +138,26 @@ def test_batched_hip_vp_rejects_parallel_force_lines(steps):
     gx, gz = np.full((1, n), 100.0), np.full((1, n), 800.0)  # one direction: parallel lines
     with pytest.raises(DegenerateLinesError, match="parallel"):
         vp_least_squares_hip_batch(y, gx, gz, np.array([res.foot]), r_hc=PRM.hip_to_com_m)
+
+
+@pytest.mark.parametrize("n_done", [4, 3, 1])
+def test_gait_apex_deviations_equal_the_per_apex_definition(steps, n_done):
+    """The recovery measure's deviations of a gait: every apex from step 0 on, then the apex
+    after the last step if it finished -- each as apex_deviation, to the bit."""
+    from vprun.tslip.control import ControllerSettings
+    from vprun.tslip.stepdown import GaitRun, apex_deviations
+
+    run_steps = tuple(steps[:n_done])
+    ctrl = ControllerSettings(k_vp=0.1, trunk_measure="apex_angle_change", k_xdot=0.2, k_xdot0=0.0)
+    run = GaitRun(-0.1, run_steps, "ok", "", None, ctrl, 5)
+    fixed = np.array([0.0, 1.04, -0.18, 5.0, 0.0, 0.42])
+    want = [
+        apex_deviation(res.apex, fixed, z_ground=res.z_ground, l0=1.0, g=9.81)
+        for res in run_steps[1:]
+    ]
+    if n_done > 1 and run_steps[-1].ok:
+        last = run_steps[-1]
+        want.append(apex_deviation(last.next_apex, fixed, z_ground=last.z_ground, l0=1.0, g=9.81))
+    got = apex_deviations(run, fixed, l0=1.0, g=9.81)
+    assert got.shape == (len(want),)
+    np.testing.assert_array_equal(got, np.array(want, dtype=float))

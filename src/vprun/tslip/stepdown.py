@@ -295,14 +295,26 @@ def apex_deviations(
 ) -> np.ndarray:
     """Deviation of every apex from step 0 on: the apex that starts step ``i`` (height above that
     step's ground), for the steps simulated, then the apex after the last successful step."""
-    devs = [
-        apex_deviation(res.apex, fixed_point, z_ground=res.z_ground, l0=l0, g=g)
-        for res in run.steps[1:]
-    ]
-    if len(run.steps) > 1 and run.steps[-1].ok:
-        last = run.steps[-1]
-        devs.append(apex_deviation(last.next_apex, fixed_point, z_ground=last.z_ground, l0=l0, g=g))
-    return np.array(devs, dtype=float)
+    later = run.steps[1:]
+    apexes = [res.apex for res in later]
+    grounds = [res.z_ground for res in later]
+    if later and run.steps[-1].ok:
+        apexes.append(run.steps[-1].next_apex)
+        grounds.append(run.steps[-1].z_ground)
+    if not apexes:
+        return np.array([], dtype=float)
+    # apex_deviation of every row at once (the same operations, element by element)
+    a = np.array(apexes, dtype=float)
+    fp = np.asarray(fixed_point, dtype=float)
+    d = np.stack(
+        [
+            (a[:, 1] - np.array(grounds, dtype=float) - fp[1]) / l0,
+            (a[:, 3] - fp[3]) / math.sqrt(g * l0),
+            a[:, 2] - fp[2],
+            (a[:, 5] - fp[5]) / math.sqrt(g / l0),
+        ]
+    )
+    return np.max(np.abs(d), axis=0)
 
 
 def recovery_step(
