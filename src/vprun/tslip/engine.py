@@ -19,6 +19,7 @@ from vprun.tslip.kernels import (
     EVENTS,
     N_STATE,
     STATUS,
+    leg_checks_nb,
     stance_events_into,
     stance_nb,
     stance_rhs_into,
@@ -228,6 +229,9 @@ def compile_kernels() -> int:
     td = flight_state(apex, t_td, g=prm.gravity_m_per_s2)
     xf, zf = foot_position(td, theta_l, params=prm)
     p = stance_param_vector(prm, r_vp=0.3, theta_vp=math.radians(-180.0), x_foot=xf, z_foot=zf)
+    y0 = np.zeros(N_STATE)
+    y0[:6] = td
+    leg_checks_nb(y0, p)  # the touch-down checks of every step
     st = integrate_stance(td, p, settings=SolverSettings(), t_max=1.0, n_samples=5)
     stance_outputs(st.samples, p)
     stance_outputs_stacked(st.samples[None], p[None])
