@@ -19,7 +19,7 @@ Times, in one run:
   several repetitions), and the CPU time (``time.process_time``) beside each wall time: the
   whole gait (``engine_cpu_s``, ``baseline_cpu_s``, ``speedup_cpu``) and its two parts, the core
   simulation (``engine_core_s``, ``simulate_stepdown``) and the post-processing
-  (``engine_postprocess_s``, ``stepdown_dataset``: per-step quantities, the 101-sample series
+  (``engine_postprocess_s``, ``pack_stepdown``: per-step quantities, the 101-sample series
   and the NetCDF-ready dataset), each the best of the repetitions on its own.
 
 * with ``--sweep``: a 1,000-gait sweep (50 drops x 4 VP radii x 5 gains) built by
@@ -52,9 +52,9 @@ from vprun.settings import ControllerScheduleSettings, ModelSettings, StepdownSe
 from vprun.tslip.datasets import (
     drop_controller,
     fall_limits,
+    pack_stepdown,
     solve_model_base_gait,
     solver_settings,
-    stepdown_dataset,
 )
 from vprun.tslip.engine import SolverSettings, integrate_stance
 from vprun.tslip.stepdown import simulate_stepdown
@@ -79,7 +79,7 @@ def _gait(sim, base, dz, engine, n_samples=None, times=None):
         n_samples=int(model.n_normalised) if n_samples is None else n_samples,
     )
     t1, c1 = time.perf_counter(), time.process_time()
-    ds = stepdown_dataset(run, base, model, stepdown)
+    ds = pack_stepdown(run, base, model, stepdown)
     if times is not None:
         t2, c2 = time.perf_counter(), time.process_time()
         times.update(core_s=t1 - t0, core_cpu_s=c1 - c0, post_s=t2 - t1, post_cpu_s=c2 - c1)
