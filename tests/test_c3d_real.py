@@ -193,7 +193,7 @@ def test_each_real_file_is_read_or_refused_with_its_reason(name, profile, refusa
 @pytest.mark.parametrize("name", sorted(LAB_FZ_AT_PEAK))
 def test_plate_signs_and_peaks_match_the_measured_facts(name):
     path = real(name)
-    c, _ = open_c3d(path)
+    c, _ = open_c3d(path, ezc3d_platforms=True)
     lab = WORKSTATION if "FunctionalWalk" in name else CONTRACT
     loads = plate_loads(c, path, lab=lab)
     assert [pl.grf_sign for pl in loads] == EXPECTED_SIGN[name]

@@ -12,6 +12,11 @@ synthetic generator); :func:`plate_channels` converts a load given in the lab
 frame (GRF on the subject, CoP, free moment) into the six channels a plate
 records (plate frame, moments about the transducer origin).
 
+The force plates are computed from the raw analog channels by
+:mod:`vprun.io.c3d_plates` (vectorised; the same results as ezc3d's
+extraction to rounding, at a fraction of its cost). ezc3d's own extraction is
+the reference path: ``read_trial(..., plate_extraction="ezc3d")``.
+
 Plate frame (docs/data-contract.md, AMTI, z down): Xp = +X, Yp = -Y, Zp = -Z.
 """
 
@@ -33,6 +38,7 @@ __all__ = [
     "COP_MIN_LOAD_N",
     "FORCE_UNITS_TO_N",
     "GRF_SIGN_MODES",
+    "PLATE_EXTRACTIONS",
     "LENGTH_UNITS_TO_M",
     "MARKER_LABELS",
     "MOMENT_UNITS",
@@ -339,6 +345,9 @@ COP_MIN_LOAD_N = 10.0
 #: A sign is decided only when the larger of the two peak vertical loads is this many times the other.
 _SIGN_DOMINANCE = 3.0
 GRF_SIGN_MODES = ("auto", "reaction", "action")
+#: How the plate loads are computed: "vprun" (:mod:`vprun.io.c3d_plates`, from the analog channels) or
+#: "ezc3d" (ezc3d's force-platform module, the reference path; slower).
+PLATE_EXTRACTIONS = ("vprun", "ezc3d")
 
 
 def _unit_key(unit) -> str:
@@ -556,8 +565,17 @@ def _check_complete(path: Path, head: dict, params) -> dict:
     }
 
 
-def open_c3d(path: str | os.PathLike[str]):
-    """Open a C3D file with ezc3d (force-plate extraction on) after the structural checks.
+def open_c3d(path: str | os.PathLike[str], *, ezc3d_platforms: bool = False):
+    """Open a C3D file with ezc3d after the structural checks.
+
+    Parameters
+    ----------
+    path : path-like
+        C3D file.
+    ezc3d_platforms : bool
+        Also run ezc3d's force-platform extraction (``c["data"]["platform"]``,
+        the reference path of :func:`plate_loads`). Off by default: it copies
+        every plate sample one at a time and costs about 6 times the reading.
 
     Returns
     -------
@@ -581,7 +599,7 @@ def open_c3d(path: str | os.PathLike[str]):
         import ezc3d
 
         try:
-            c = ezc3d.c3d(str(p), extract_forceplat_data=True)
+            c = ezc3d.c3d(str(p), extract_forceplat_data=bool(ezc3d_platforms))
         except Exception as exc:  # ezc3d raises RuntimeError/IOError/... for corrupt files
             raise TrialFileError(
                 f"{p}: cannot read C3D file (corrupt or truncated?): {exc}"
@@ -709,6 +727,10 @@ def _channel_units(c, path: Path, lab, n_plates: int) -> list[tuple[str, float, 
     """(force unit, N per unit, moment unit, length unit of the moments in m) of each plate."""
     fp = c["parameters"]["FORCE_PLATFORM"]
     types = [int(t) for t in np.asarray(fp["TYPE"]["value"]).ravel()]
+    if len(types) < n_plates:
+        raise TrialFileError(
+            f"{path}: FORCE_PLATFORM:TYPE has {len(types)} entries for {n_plates} plates (USED)"
+        )
     channel = np.asarray(fp["CHANNEL"]["value"])
     if channel.ndim == 1:
         channel = channel[:, None]
@@ -784,8 +806,22 @@ def plate_loads(
     grf_sign: str = "auto",
     sign_min_load_n: float = SIGN_MIN_LOAD_N,
     cop_min_load_n: float = COP_MIN_LOAD_N,
+    extraction: str = "vprun",
+    baseline: bool = False,
 ) -> list[PlateLoad]:
     """Every force plate of an opened file (:func:`open_c3d`), in the contract frame, sign applied.
+
+    Parameters
+    ----------
+    extraction : {"vprun", "ezc3d"}
+        ``"vprun"``: the plate loads are computed from the analog channels
+        (:func:`vprun.io.c3d_plates.extract_platforms`). ``"ezc3d"``: ezc3d's
+        extraction is used (the reference path; the file must have been
+        opened with ``open_c3d(path, ezc3d_platforms=True)``).
+    baseline : bool
+        Subtract the ``FORCE_PLATFORM:ZERO`` baseline of each plate channel
+        first (:func:`vprun.io.c3d_plates.extract_platforms`); only with
+        ``extraction="vprun"``. Off by default (ezc3d does not subtract it).
 
     Raises
     ------
@@ -798,6 +834,10 @@ def plate_loads(
     lab = CONTRACT_PROFILE if lab is None else lab
     if grf_sign not in GRF_SIGN_MODES:
         raise ValueError(f"grf_sign must be one of {GRF_SIGN_MODES}, got {grf_sign!r}")
+    if extraction not in PLATE_EXTRACTIONS:
+        raise ValueError(f"extraction must be one of {PLATE_EXTRACTIONS}, got {extraction!r}")
+    if baseline and extraction != "vprun":
+        raise ValueError("baseline subtraction needs extraction='vprun' (ezc3d does not do it)")
     fp = c["parameters"].get("FORCE_PLATFORM", {})
     if "USED" not in fp:
         raise TrialFileError(f"{p}: no FORCE_PLATFORM group (no force plates)")
@@ -807,11 +847,8 @@ def plate_loads(
         if name not in fp or fp[name]["type"] != swig.INT:
             raise TrialFileError(f"{p}: FORCE_PLATFORM:{name} missing or not stored as INT")
     used = int(np.asarray(fp["USED"]["value"]).ravel()[0])
-    platforms = c["data"].get("platform", [])
-    if used < 1 or len(platforms) != used:
-        raise TrialFileError(
-            f"{p}: FORCE_PLATFORM:USED = {used} but ezc3d extracted {len(platforms)} plates"
-        )
+    if used < 1:
+        raise TrialFileError(f"{p}: FORCE_PLATFORM:USED = {used}: no force plates")
     analog = c["parameters"].get("ANALOG", {})
     n_analog_channels = int(np.asarray(c["data"]["analogs"]).shape[1])
     analog_rate = (
@@ -825,6 +862,23 @@ def plate_loads(
             f"ANALOG:RATE = {analog_rate:g})"
         )
     units = _channel_units(c, p, lab, used)
+    if extraction == "ezc3d":
+        if "platform" not in c["data"]:
+            raise ValueError(
+                "extraction='ezc3d' needs a file opened with open_c3d(path, ezc3d_platforms=True)"
+            )
+        platforms = c["data"]["platform"]
+    else:
+        from vprun.io.c3d_plates import PlatformError, extract_platforms
+
+        try:
+            platforms = extract_platforms(c, baseline=baseline)
+        except PlatformError as exc:
+            raise TrialFileError(f"{p}: {exc}") from None
+    if len(platforms) != used:
+        raise TrialFileError(
+            f"{p}: FORCE_PLATFORM:USED = {used} but {extraction} extracted {len(platforms)} plates"
+        )
     point_units = [
         str(u).strip() for u in c["parameters"]["POINT"].get("UNITS", {}).get("value", [])
     ]
@@ -977,6 +1031,8 @@ def read_trial(
     lab=None,
     sign_min_load_n: float = SIGN_MIN_LOAD_N,
     cop_min_load_n: float = COP_MIN_LOAD_N,
+    plate_extraction: str = "vprun",
+    plate_baseline: bool = False,
 ) -> xr.Dataset:
     """Read a C3D trial into an :class:`xarray.Dataset` in SI units, in the contract frame.
 
@@ -1006,6 +1062,15 @@ def read_trial(
     cop_min_load_n : float
         CoP and free moment are NaN where the vertical GRF on the subject is
         at or below this (N): ezc3d's CoP is NaN or meaningless there.
+    plate_extraction : {"vprun", "ezc3d"}
+        How the plate loads are computed (:func:`plate_loads`): from the analog
+        channels with :mod:`vprun.io.c3d_plates` (default), or by ezc3d's
+        force-platform module (the reference path; the same values to
+        rounding, about 6 times slower than reading the file).
+    plate_baseline : bool
+        Subtract each plate channel's mean over the ``FORCE_PLATFORM:ZERO``
+        frames before the loads are computed (C3D spec; ezc3d does not).
+        Off by default; needs ``plate_extraction="vprun"``.
 
     Returns
     -------
@@ -1053,6 +1118,12 @@ def read_trial(
         )
     if grf_sign not in GRF_SIGN_MODES:
         raise ValueError(f"grf_sign must be one of {GRF_SIGN_MODES}, got {grf_sign!r}")
+    if plate_extraction not in PLATE_EXTRACTIONS:
+        raise ValueError(
+            f"plate_extraction must be one of {PLATE_EXTRACTIONS}, got {plate_extraction!r}"
+        )
+    if plate_baseline and plate_extraction != "vprun":
+        raise ValueError("plate_baseline needs plate_extraction='vprun' (ezc3d does not do it)")
     from vprun.io.lab import load_lab_profile
 
     lab = CONTRACT_PROFILE if lab is None else lab
@@ -1071,6 +1142,8 @@ def read_trial(
             lab=lab,
             sign_min_load_n=float(sign_min_load_n),
             cop_min_load_n=float(cop_min_load_n),
+            plate_extraction=plate_extraction,
+            plate_baseline=bool(plate_baseline),
         )
     except TrialFileError:
         raise
@@ -1096,9 +1169,20 @@ def file_software(c) -> str:
 
 
 def _read_trial(
-    p: Path, *, max_gap_frames, grf_sign, lab, sign_min_load_n, cop_min_load_n, opened=None
+    p: Path,
+    *,
+    max_gap_frames,
+    grf_sign,
+    lab,
+    sign_min_load_n,
+    cop_min_load_n,
+    opened=None,
+    plate_extraction: str = "vprun",
+    plate_baseline: bool = False,
 ) -> xr.Dataset:
-    c, checks = open_c3d(p) if opened is None else opened
+    c, checks = (
+        open_c3d(p, ezc3d_platforms=plate_extraction == "ezc3d") if opened is None else opened
+    )
     notes = []
 
     # --- markers
@@ -1169,6 +1253,8 @@ def _read_trial(
         grf_sign=grf_sign,
         sign_min_load_n=sign_min_load_n,
         cop_min_load_n=cop_min_load_n,
+        extraction=plate_extraction,
+        baseline=plate_baseline,
     )
     chosen, selection = _select_plates(loads, lab, p, sign_min_load_n)
     for pl in chosen:
