@@ -1,15 +1,25 @@
 # Stage: experiment -- preprocessing, virtual point, statistics, Table 1 and the experimental figures
 # (paper section 2.1 and 3.1). Sections below: preprocess, virtual point, statistics, tables, figures.
 
-# Stage: preprocess (experimental half). One job per subject: read every trial
+# Stage: preprocess (experimental half). Per subject: read every trial
 # of the subject listed in the trial sheet, filter, gap-fill, detect stance,
 # compute CoM / trunk angle, and write one NetCDF with a `trial` dimension plus
 # the subject's excluded trials. Params carry only the sections the rule uses,
 # so a changed preprocessing key reruns this stage and what follows, nothing else.
 # preprocess.grf_sign and preprocess.plausibility.* reach the script inside params.preprocess;
 # any error of one trial becomes a row of the subject's excluded trials, never a failed job.
+# One job for all subjects when they are known at parse time (synthetic, local): its imports
+# (~1.5 CPU-s, as long as preprocessing a subject) are paid once, and the subjects are shared
+# among `threads` worker processes forked after them. For figshare (subjects known after the
+# download) one job per subject.
 
 EXP_SUBJECT_PATTERN = "[A-Za-z0-9_-]+"
+_PREPROCESS_BATCHED = DATA_SOURCE != "figshare"
+
+
+def _preprocess_files(pattern):
+    """Every subject's file for the batched job, else the per-subject pattern."""
+    return expand(pattern, subject=SUBJECTS) if _PREPROCESS_BATCHED else pattern
 
 from vprun.io.lab import lab_profile_path as _lab_profile_path
 
@@ -22,17 +32,20 @@ rule exp_preprocess:
         trials=f"{DATASET_DIR}/trials.csv",
         lab_profile=str(_lab_profile_path(config["lab"]["profile"])),  # an edited profile reruns preprocessing
     output:
-        nc="results/exp/preprocessed/{subject}.nc",
-        excluded="results/exp/excluded/{subject}.csv",
+        nc=_preprocess_files("results/exp/preprocessed/{subject}.nc"),
+        excluded=_preprocess_files("results/exp/excluded/{subject}.csv"),
     log:
-        log_path("exp/preprocess_{subject}"),
+        _preprocess_files(log_path("exp/preprocess_{subject}")),
     wildcard_constraints:
         subject=EXP_SUBJECT_PATTERN,
     # the critical path of a clean build (data -> trial sheet -> preprocessing -> VP) first
     priority: 10
+    threads: max(1, min(workflow.cores, len(SUBJECTS))) if _PREPROCESS_BATCHED else 1
     conda:
         CONDA_ENV
     params:
+        # the subjects of the job, in the order of its outputs (empty: the {subject} wildcard)
+        subjects=SUBJECTS if _PREPROCESS_BATCHED else [],
         preprocess=config["preprocess"],
         n_normalised=config["analysis"]["n_normalised"],
         lab=config["lab"],
@@ -48,8 +61,7 @@ register_targets(per_subject("results/exp/preprocessed/{subject}.nc"))
 # Stage: virtual_point (experimental half). VP of the 100 % and 90 % datasets, R^2,
 # impulses and gait timing for every stance of every subject, then the tidy
 # tables of results/exp/. One job for all subjects: the per-subject work is
-# ~0.3 s, far less than the start-up of a job (preprocessing, the expensive
-# part, runs one job per subject, above). Params: only
+# ~0.3 s, far less than the start-up of a job. Params: only
 # analysis.drop_fraction and analysis.r2_instants, so changing one of them
 # reruns this stage and what follows, not the preprocessing.
 

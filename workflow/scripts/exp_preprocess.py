@@ -1,7 +1,13 @@
-"""Preprocess every trial of one subject -> results/exp/preprocessed/{subject}.nc (thin adapter)."""
+"""Preprocess every trial of each subject -> results/exp/preprocessed/{subject}.nc (thin adapter).
+
+One job handles one subject (the ``{subject}`` wildcard) or, when the rule lists them in
+``params.subjects``, all subjects: ``threads`` worker processes forked after the imports share
+them, each writing its subjects' outputs and log.
+"""
 
 import contextlib
 import logging
+import multiprocessing
 from pathlib import Path
 
 import pandas as pd
@@ -15,50 +21,61 @@ from vprun.outputs import data_source, write_csv, write_netcdf
 from vprun.provenance import netcdf_provenance
 from vprun.settings import LabSettings
 
-with script_logging(snakemake.log[0]):
-    log = logging.getLogger("vprun")
-    sheet = pd.read_csv(
-        snakemake.input.sheet,
-        dtype={"subject": str, "condition": str, "path": str},
-        keep_default_na=False,
-    )
-    # Trial-sheet paths are relative to the dataset folder (outputs name files that way).
-    dataset = Path(snakemake.input.trials).parent
+subjects = list(snakemake.params.subjects) or [snakemake.wildcards.subject]
+nc_files = list(snakemake.output.nc)
+excluded_files = list(snakemake.output.excluded)
+log_files = list(snakemake.log)
 
-    # the lab profile (a config/labs/ file) is read before moving into the dataset folder
-    lab = lab_profile_for(LabSettings.from_config(snakemake.params.lab))
 
-    def read_in_dataset(path):
-        """Read a trial by its dataset-relative path, so that messages name it that way too."""
-        with contextlib.chdir(dataset):
-            return read_trial(path, lab=lab)
-
-    rows = sheet[sheet["subject"] == snakemake.wildcards.subject]
-    if rows.empty:
-        raise ValueError(
-            f"subject {snakemake.wildcards.subject!r} has no rows in {snakemake.input.sheet}"
+def preprocess_one(k: int) -> None:
+    """Preprocess subject ``subjects[k]`` into its NetCDF and excluded-trials CSV."""
+    subject = subjects[k]
+    with script_logging(log_files[k]):
+        log = logging.getLogger("vprun")
+        sheet = pd.read_csv(
+            snakemake.input.sheet,
+            dtype={"subject": str, "condition": str, "path": str},
+            keep_default_na=False,
         )
-    settings = PreprocessSettings.from_config(
-        snakemake.params.preprocess, {"n_normalised": snakemake.params.n_normalised}
-    )
-    ds, excluded = preprocess_subject(rows, settings=settings, reader=read_in_dataset)
-    log.info(
-        "%s: %d trials used, %d excluded",
-        snakemake.wildcards.subject,
-        ds.sizes["trial"],
-        len(excluded),
-    )
-    for r in excluded.itertuples():
-        log.info("excluded %s %s trial %s: %s", r.subject, r.condition, r.trial, r.reason)
-    params = {
-        "preprocess": dict(snakemake.params.preprocess),
-        "n_normalised": snakemake.params.n_normalised,
-        "lab": dict(snakemake.params.lab),
-    }
-    write_netcdf(
-        ds,
-        snakemake.output.nc,
-        provenance=netcdf_provenance(params),
-        source_data=data_source(snakemake.params.data_source, snakemake.input.manifest),
-    )
-    write_csv(excluded, snakemake.output.excluded)
+        # Trial-sheet paths are relative to the dataset folder (outputs name files that way).
+        dataset = Path(snakemake.input.trials).parent
+
+        # the lab profile (a config/labs/ file) is read before moving into the dataset folder
+        lab = lab_profile_for(LabSettings.from_config(snakemake.params.lab))
+
+        def read_in_dataset(path):
+            """Read a trial by its dataset-relative path, so that messages name it that way too."""
+            with contextlib.chdir(dataset):
+                return read_trial(path, lab=lab)
+
+        rows = sheet[sheet["subject"] == subject]
+        if rows.empty:
+            raise ValueError(f"subject {subject!r} has no rows in {snakemake.input.sheet}")
+        settings = PreprocessSettings.from_config(
+            snakemake.params.preprocess, {"n_normalised": snakemake.params.n_normalised}
+        )
+        ds, excluded = preprocess_subject(rows, settings=settings, reader=read_in_dataset)
+        log.info("%s: %d trials used, %d excluded", subject, ds.sizes["trial"], len(excluded))
+        for r in excluded.itertuples():
+            log.info("excluded %s %s trial %s: %s", r.subject, r.condition, r.trial, r.reason)
+        params = {
+            "preprocess": dict(snakemake.params.preprocess),
+            "n_normalised": snakemake.params.n_normalised,
+            "lab": dict(snakemake.params.lab),
+        }
+        write_netcdf(
+            ds,
+            nc_files[k],
+            provenance=netcdf_provenance(params),
+            source_data=data_source(snakemake.params.data_source, snakemake.input.manifest),
+        )
+        write_csv(excluded, excluded_files[k])
+
+
+if len(subjects) > 1 and snakemake.threads > 1:
+    # fork: the workers inherit the imports; each subject's outputs depend on that subject only
+    with multiprocessing.get_context("fork").Pool(min(snakemake.threads, len(subjects))) as pool:
+        pool.map(preprocess_one, range(len(subjects)), chunksize=1)
+else:
+    for k in range(len(subjects)):
+        preprocess_one(k)
