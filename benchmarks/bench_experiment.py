@@ -1,4 +1,4 @@
-"""Benchmark: the experimental half on the existing dataset with ``snakemake -c2`` (target <= 60 s wall).
+"""Benchmark: the experimental half on the existing dataset with ``snakemake -c2`` (target <= 15 s wall).
 
 Run from the project root after the dataset exists (e.g. after ``snakemake -c2 results/data/trial_sheet.csv``)::
 
@@ -6,9 +6,13 @@ Run from the project root after the dataset exists (e.g. after ``snakemake -c2 r
 
 It reruns every experiment rule (preprocessing per subject, per-stance analysis,
 aggregation, statistics, Table 1 and the three figures) with ``--forcerun`` and
-writes the wall time to ``results/benchmarks/experiment.json``. It refuses to
-run when anything other than experiment rules would be scheduled (the data
-would be regenerated and timed too).
+writes the wall time, the CPU time of Snakemake and all its jobs, the number of
+jobs and the 1-minute load average before and after to
+``results/benchmarks/experiment.json``. The default config's synthetic dataset
+has 500 trials (10 subjects, ``synthetic.scale: paper``). It refuses to run
+when anything other than experiment rules would be scheduled (the data would be
+regenerated and timed too). On a shared machine the wall time grows with the
+load; ``cpu_s / cores`` bounds it from below.
 """
 
 from __future__ import annotations
@@ -60,7 +64,7 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--cores", type=int, default=2)
     ap.add_argument("--configfile", nargs="*", default=[])
-    ap.add_argument("--target-s", type=float, default=60.0)
+    ap.add_argument("--target-s", type=float, default=15.0)
     args = ap.parse_args(argv)
     cfg = ["--configfile", "config/config.yaml", *args.configfile] if args.configfile else []
     # Only modification times decide about the data stage (the experiment rules are forced anyway), so a
@@ -82,6 +86,13 @@ def main(argv=None) -> int:
     )
     scheduled -= {"job", "total"}
     other = sorted(r for r in scheduled if r not in EXP_RULES)
+    job_counts = {
+        rule: int(n)
+        for rule, n in re.findall(
+            r"^\s*(\w+)\s+(\d+)\s*$", dry.stdout.split("Job stats:")[-1], re.M
+        )
+        if rule in EXP_RULES
+    }
     if dry.returncode != 0 or other:
         print(
             f"refusing to benchmark: dry-run failed or would also run {other}; "
@@ -108,10 +119,13 @@ def main(argv=None) -> int:
         "wall_s": round(wall, 2),
         "cpu_s": round(cpu, 2),
         "load_average_1min_before": round(load_before, 2),
+        "load_average_1min_after": round(os.getloadavg()[0], 2),
+        "jobs": job_counts,
         "target_s": args.target_s,
         "within_target": wall <= args.target_s,
         "n_subjects": int(sheet["subject"].nunique()),
         "n_trials": int(len(sheet)),
+        "cpu_ms_per_trial": round(1e3 * cpu / max(len(sheet), 1), 1),
         "python": platform.python_version(),
         "machine": platform.machine(),
         "cpu_count": os.cpu_count(),

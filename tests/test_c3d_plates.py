@@ -93,7 +93,9 @@ def _rel_error(ref: dict, new: dict) -> dict[str, float]:
         fin = np.isfinite(r)
         np.testing.assert_array_equal(n[~fin], r[~fin], err_msg=key)
         out[key] = (
-            float((np.abs(n[fin] - r[fin]) / (scale[key] + np.abs(r[fin]))).max()) if fin.any() else 0.0
+            float((np.abs(n[fin] - r[fin]) / (scale[key] + np.abs(r[fin]))).max())
+            if fin.any()
+            else 0.0
         )
     return out
 
@@ -194,9 +196,7 @@ def _write_plate_file(
     c.add_parameter("FORCE_PLATFORM", "CORNERS", CORNERS_MM[:, :, None])
     c.add_parameter("FORCE_PLATFORM", "ORIGIN", np.asarray(origin, dtype=float)[:, None])
     # ezc3d needs a CAL_MATRIX for TYPE 1, 3 and 4 (it ignores the values except for TYPE 4)
-    c.add_parameter(
-        "FORCE_PLATFORM", "CAL_MATRIX", (np.eye(6) if cal is None else cal)[:, :, None]
-    )
+    c.add_parameter("FORCE_PLATFORM", "CAL_MATRIX", (np.eye(6) if cal is None else cal)[:, :, None])
     if poly is not None:
         c.add_parameter("FORCE_PLATFORM", "FPCOPPOLY", np.asarray(poly, dtype=float))
     c.write(str(path))
@@ -264,7 +264,9 @@ def test_baseline_removes_known_channel_offsets(tmp_path):
     load = _stance(n, 6, rng)
     load[:, :80] = 0.0  # unloaded for the first 20 frames
     load[2] = -np.abs(load[2]) * 3
-    load = np.round(load * 64.0) / 64.0  # exact in the file's float32 storage, with and without offsets
+    load = (
+        np.round(load * 64.0) / 64.0
+    )  # exact in the file's float32 storage, with and without offsets
     offsets = np.array([3.0, -2.0, 25.0, 400.0, -300.0, 50.0])
     path = _write_plate_file(
         tmp_path / "offset.c3d", 2, load + offsets[:, None], origin=(0.0, 0.0, -40.0), zero=(1, 10)

@@ -67,9 +67,10 @@ def test_dry_run_of_default_config_lists_the_whole_dag(tmp_path):
     }
     missing = sorted(expected - set(jobs))
     assert not missing, f"rules missing from the DAG: {missing}; got {sorted(jobs)}"
-    # one preprocessing job per subject of the paper-scale dataset, one step-down job per drop
+    # one preprocessing job for the subjects known at parse time (synthetic: its imports are paid
+    # once, its workers share the subjects), one step-down job per drop
     assert jobs["simulate_stepdown"] == 4, jobs
-    assert jobs.get("exp_preprocess") == 10, jobs
+    assert jobs.get("exp_preprocess") == 1, jobs
 
 
 @pytest.mark.integration

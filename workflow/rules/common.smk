@@ -92,6 +92,17 @@ def per_subject(pattern):
     return lambda wildcards: expand(pattern, subject=figshare_dataset()[0])
 
 
+def batched_or_per_subject(pattern):
+    """Outputs of a job for all subjects (known at parse time), else ``pattern`` with ``{subject}``.
+
+    For the synthetic and local sources the list of every subject's file; for figshare the
+    pattern itself, so that one job per subject runs after the download.
+    """
+    if DATA_SOURCE != "figshare":
+        return expand(pattern, subject=SUBJECTS)
+    return pattern
+
+
 # --- the manifest's files (provenance.smk) -------------------------------------------------------
 from snakemake.io import apply_wildcards as _apply_wildcards
 

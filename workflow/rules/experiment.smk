@@ -17,10 +17,6 @@ EXP_SUBJECT_PATTERN = "[A-Za-z0-9_-]+"
 _PREPROCESS_BATCHED = DATA_SOURCE != "figshare"
 
 
-def _preprocess_files(pattern):
-    """Every subject's file for the batched job, else the per-subject pattern."""
-    return expand(pattern, subject=SUBJECTS) if _PREPROCESS_BATCHED else pattern
-
 from vprun.io.lab import lab_profile_path as _lab_profile_path
 
 
@@ -32,17 +28,17 @@ rule exp_preprocess:
         trials=f"{DATASET_DIR}/trials.csv",
         lab_profile=str(_lab_profile_path(config["lab"]["profile"])),  # an edited profile reruns preprocessing
     output:
-        nc=_preprocess_files("results/exp/preprocessed/{subject}.nc"),
-        excluded=_preprocess_files("results/exp/excluded/{subject}.csv"),
+        nc=batched_or_per_subject("results/exp/preprocessed/{subject}.nc"),
+        excluded=batched_or_per_subject("results/exp/excluded/{subject}.csv"),
     log:
-        _preprocess_files(log_path("exp/preprocess_{subject}")),
+        batched_or_per_subject(log_path("exp/preprocess_{subject}")),
     wildcard_constraints:
         subject=EXP_SUBJECT_PATTERN,
     # the critical path of a clean build (data -> trial sheet -> preprocessing -> VP) first
     priority: 10
-    threads: max(1, min(workflow.cores, len(SUBJECTS))) if _PREPROCESS_BATCHED else 1
     conda:
         CONDA_ENV
+    threads: max(1, min(workflow.cores, len(SUBJECTS))) if _PREPROCESS_BATCHED else 1
     params:
         # the subjects of the job, in the order of its outputs (empty: the {subject} wildcard)
         subjects=SUBJECTS if _PREPROCESS_BATCHED else [],
