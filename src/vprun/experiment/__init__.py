@@ -32,6 +32,15 @@ All functions work in SI units in the lab frame of the data contract (docs/data-
 """
 
 from vprun.experiment.errors import TrialUnusableError
-from vprun.experiment.subject import open_preprocessed
 
 __all__ = ["TrialUnusableError", "open_preprocessed"]
+
+
+def __getattr__(name: str):
+    # open_preprocessed on first use: vprun.experiment.subject imports scipy (1.4 CPU-s), which
+    # jobs that only join tables (e.g. Table 1's) do not need
+    if name == "open_preprocessed":
+        from vprun.experiment.subject import open_preprocessed
+
+        return open_preprocessed
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

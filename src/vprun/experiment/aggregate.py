@@ -9,8 +9,6 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from vprun.experiment.subject import NO_VP_CONDITIONS
-
 __all__ = [
     "concat_tables",
     "trial_counts",
@@ -55,6 +53,10 @@ def trial_counts(
     lost = out[out["n_listed"] != out["n_used"] + out["n_excluded"]]
     if len(lost):
         raise ValueError("trials neither used nor excluded: " + lost.to_string(index=False))
+    # imported here: vprun.experiment.subject pulls in scipy (1.4 CPU-s), which the Table 1 job
+    # (untested_note) does not need
+    from vprun.experiment.subject import NO_VP_CONDITIONS
+
     out["vp_estimated"] = ~out["condition"].isin(NO_VP_CONDITIONS)
     return out.sort_values(["subject", "condition"], kind="stable").reset_index(drop=True)
 

@@ -6,9 +6,15 @@ from collections.abc import Sequence
 
 import numpy as np
 import pandas as pd
-import pingouin as pg
 
 __all__ = ["rm_anova", "posthoc_sidak", "ttests_against_zero", "complete_cases"]
+
+
+def _pingouin():
+    """pingouin, imported on first use (2 CPU-s: Table 1's job imports this module but runs no test)."""
+    import pingouin
+
+    return pingouin
 
 
 def complete_cases(
@@ -61,7 +67,7 @@ def rm_anova(long: pd.DataFrame, /, *, conditions: Sequence[str], dv: str = "val
     if np.allclose(resid, 0.0) or np.allclose(data.groupby("condition")[dv].var(ddof=1), 0.0):
         out["status"] = "not tested: no variance within subjects"
         return out
-    res = pg.rm_anova(
+    res = _pingouin().rm_anova(
         data=data, dv=dv, within="condition", subject="subject", detailed=False, correction=True
     )
     row = res.iloc[0]
@@ -94,7 +100,7 @@ def posthoc_sidak(
     n = data["subject"].nunique()
     if n < 2:
         return pd.DataFrame(columns=cols)
-    res = pg.pairwise_tests(
+    res = _pingouin().pairwise_tests(
         data=data, dv=dv, within="condition", subject="subject", padjust="sidak"
     )
     out = pd.DataFrame(
@@ -130,7 +136,7 @@ def ttests_against_zero(values: dict[str, np.ndarray], /) -> pd.DataFrame:
         v = np.asarray(vals, dtype=float)
         v = v[np.isfinite(v)]
         if v.size >= 2 and np.std(v) > 0:
-            res = pg.ttest(v, 0.0).iloc[0]
+            res = _pingouin().ttest(v, 0.0).iloc[0]
             rows.append(
                 {
                     "condition": cond,
@@ -156,6 +162,6 @@ def ttests_against_zero(values: dict[str, np.ndarray], /) -> pd.DataFrame:
     ok = df["p_unc"].notna()
     df["p_sidak"] = np.nan
     if ok.any():
-        _, corrected = pg.multicomp(df.loc[ok, "p_unc"].to_numpy(), method="sidak")
+        _, corrected = _pingouin().multicomp(df.loc[ok, "p_unc"].to_numpy(), method="sidak")
         df.loc[ok, "p_sidak"] = corrected
     return df
