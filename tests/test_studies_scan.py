@@ -30,10 +30,11 @@ from vprun.studies.controller import (
     scan_settings,
     setting_name,
 )
-from vprun.studies.maps import MAPS, combine_maps, map_part_dataset
-from vprun.studies.scan import combine_scan, max_drop_dataset, scan_part_dataset
+from vprun.studies.figures import make_figure
+from vprun.studies.maps import MAPS, combine_maps, run_map_part
+from vprun.studies.scan import combine_scan, pack_max_drop, pack_scan_part
 from vprun.studies.sweep import chunk_points, sweep_points
-from vprun.studies.sweep_run import combine_sweep, sweep_chunk_dataset
+from vprun.studies.sweep_run import combine_sweep, run_sweep_chunk
 from vprun.tslip.configure import solve_model_base_gait
 
 SIM = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["simulation"]
@@ -126,7 +127,7 @@ def test_scan_part_combine_choice_and_claims(base, tmp_path):
     ]
     assert len({setting_name(r.setting) for r in same}) == 1
     assert len({r.max_drop_m for r in same}) == 1
-    part = scan_part_dataset(results, dzs, within_steps=20)
+    part = pack_scan_part(results, dzs, within_steps=20)
     scan = combine_scan(
         [part],
         within_steps=studies.k_vp_scan.within_steps,
@@ -155,7 +156,7 @@ def test_scan_part_combine_choice_and_claims(base, tmp_path):
         )
         < 0.30
     )
-    md = max_drop_dataset(scan, studies.max_drop, recovery_tol=studies.stepdown.recovery_tol)
+    md = pack_max_drop(scan, studies.max_drop, recovery_tol=studies.stepdown.recovery_tol)
     assert md["max_drop_m"].attrs["units"] == "m" and "dz_m" not in md.dims
     write_netcdf(scan, tmp_path / "scan.nc")
     write_netcdf(md, tmp_path / "max_drop.nc")
@@ -187,6 +188,12 @@ def test_scan_part_combine_choice_and_claims(base, tmp_path):
     front = pareto_front(table)
     assert (front["worst_recovery_step"] >= 0).all()
     assert str(verdict["n_settings"]) in verdict_sentences(verdict)
+    # the study figures of these files, with the settings they show (the input key "claims"
+    # and the settings keyword do not collide)
+    scan_fig = make_figure("sim_kvp_scan", stepdown_settings=studies.stepdown, kvp_scan=scan)
+    claims_fig = make_figure("sim_claims", claims_settings=studies.claims, claims=table)
+    assert f"within {studies.claims.within_steps} steps" in claims_fig.texts[0].get_text()
+    assert len(scan_fig.axes) >= 1
 
 
 def test_stability_maps_have_one_panel_per_map(base):
@@ -203,9 +210,7 @@ def test_stability_maps_have_one_panel_per_map(base):
     studies = StudiesSettings.from_config(sim)
     schedule = ControllerScheduleSettings.from_config(sim["controller"])
     parts = [
-        map_part_dataset(
-            MODEL, schedule, studies.stepdown, studies.stability_map, name, p, base=base
-        )
+        run_map_part(MODEL, schedule, studies.stepdown, studies.stability_map, name, p, base=base)
         for name in MAPS
         for p in range(2)
     ]
@@ -238,7 +243,7 @@ def test_no_sweep_axis_fails_at_every_value_but_one():
     sim["sweep"] = sweep
     sim["stepdown"]["n_steps"] = 60
     stepdown = StudiesSettings.from_config(sim).stepdown
-    chunks = [sweep_chunk_dataset(p, MODEL, stepdown) for p in _chunks(sweep).values()]
+    chunks = [run_sweep_chunk(p, MODEL, stepdown) for p in _chunks(sweep).values()]
     ds = combine_sweep(chunks, SweepSettings.from_config(sweep))
     assert ds["recovery_status"].sizes == {
         "dz_m": 1,
@@ -316,7 +321,7 @@ def test_config_default_controller_is_the_scan_choice(base):
     settings = scan_settings(STUDIES.k_vp_scan)
     dzs = SIM["stepdown"]["dz_m"]
     parts = [
-        scan_part_dataset(
+        pack_scan_part(
             _evaluate(base, SIM, [s for s in settings if s["trunk_measure"] == m], dzs),
             dzs,
             within_steps=20,

@@ -15,15 +15,15 @@ from vprun.provenance import netcdf_provenance
 from vprun.settings import ControllerScheduleSettings, ModelSettings, StepdownSettings
 from vprun.tslip.datasets import (
     PER_STEP_COLUMNS,
-    base_gait_dataset,
-    base_gait_from_dataset,
     combine_stepdown,
     drop_controller,
+    pack_base_gait,
+    pack_stepdown,
     solve_model_base_gait,
-    stepdown_dataset,
     stepdown_per_step_table,
     stepdown_recovery_table,
     table2,
+    unpack_base_gait,
 )
 from vprun.tslip.figures import FIGURES, make_figure
 from vprun.tslip.stepdown import simulate_stepdown
@@ -51,15 +51,15 @@ def small_sim():
 def results(small_sim, tmp_path_factory):
     out = tmp_path_factory.mktemp("sim")
     bg = solve_model_base_gait(ModelSettings.from_config(small_sim))
-    base_ds = base_gait_dataset(bg, ModelSettings.from_config(small_sim))
+    base_ds = pack_base_gait(bg, ModelSettings.from_config(small_sim))
     write_netcdf(base_ds, out / "base.nc", provenance=netcdf_provenance(small_sim))
     with xr.open_dataset(out / "base.nc") as ds:
-        base = base_gait_from_dataset(ds.load(), ModelSettings.from_config(small_sim))
+        base = unpack_base_gait(ds.load(), ModelSettings.from_config(small_sim))
     parts = []
     for dz in small_sim["stepdown"]["dz_m"]:
         run = simulate_stepdown(base, dz=dz, n_steps=6, controller=_controller(small_sim, dz))
         parts.append(
-            stepdown_dataset(run, base, ModelSettings.from_config(small_sim), _stepdown(small_sim))
+            pack_stepdown(run, base, ModelSettings.from_config(small_sim), _stepdown(small_sim))
         )
     sd = combine_stepdown(parts)
     write_netcdf(sd, out / "stepdown.nc", provenance=netcdf_provenance(small_sim))
@@ -97,9 +97,9 @@ def test_stepdown_status_per_gait_is_stored(results):
     # reason and step are stored
     sim = copy.deepcopy(SIM)
     sim["controller"].update(k_vp=0.125, k_xdot0_ratio_at_10cm=0.5, k_xdot0_ratio_at_40cm=0.3)
-    base = base_gait_from_dataset(results["base"], ModelSettings.from_config(sim))
+    base = unpack_base_gait(results["base"], ModelSettings.from_config(sim))
     run = simulate_stepdown(base, dz=-0.4, n_steps=6, controller=_controller(sim, -0.4))
-    d = stepdown_dataset(
+    d = pack_stepdown(
         run,
         base,
         ModelSettings.from_config(sim),
@@ -176,15 +176,15 @@ def test_a_base_gait_that_does_not_converge_is_recorded_and_the_stepdown_carries
     sim["stepdown"]["n_steps"] = 3
     bg = solve_model_base_gait(ModelSettings.from_config(sim))
     assert bg.status != "ok"
-    ds = base_gait_dataset(bg, ModelSettings.from_config(sim))
+    ds = pack_base_gait(bg, ModelSettings.from_config(sim))
     write_netcdf(ds, tmp_path / "base.nc")
     with xr.open_dataset(tmp_path / "base.nc") as stored:
         assert stored["status"].item() == bg.status
         assert stored["status_reason"].item() != "none"
-        base = base_gait_from_dataset(stored.load(), ModelSettings.from_config(sim))
+        base = unpack_base_gait(stored.load(), ModelSettings.from_config(sim))
     assert base.status != "ok"
     run = simulate_stepdown(base, dz=-0.1, n_steps=3, controller=_controller(sim, -0.1))
-    sd = stepdown_dataset(run, base, ModelSettings.from_config(sim), _stepdown(sim))
+    sd = pack_stepdown(run, base, ModelSettings.from_config(sim), _stepdown(sim))
     write_netcdf(sd, tmp_path / "sd.nc")
     assert sd["status"].item() == f"base_gait_{bg.status}"
     assert (sd["step_status"].values == "not_run").all()

@@ -55,7 +55,9 @@ def preprocess_one(k: int) -> None:
             snakemake.params.preprocess, {"n_normalised": snakemake.params.n_normalised}
         )
         ds, excluded = preprocess_subject(rows, settings=settings, reader=read_in_dataset)
-        log.info("%s: %d trials used, %d excluded", subject, ds.sizes["trial"], len(excluded))
+        log.info(
+            "%s: %d trials used, %d excluded", subject, int(ds["n_trials"].sum()), len(excluded)
+        )
         for r in excluded.itertuples():
             log.info("excluded %s %s trial %s: %s", r.subject, r.condition, r.trial, r.reason)
         params = {

@@ -11,16 +11,16 @@ from vprun.settings import (
     StabilityMapSettings,
     StepdownSettings,
 )
-from vprun.studies.maps import map_part_dataset
-from vprun.tslip.datasets import base_gait_from_dataset
+from vprun.studies.maps import run_map_part
+from vprun.tslip.datasets import unpack_base_gait
 
 with script_logging(snakemake.log[0]) as log:
     sim = snakemake.params.sim
     name, part = snakemake.params.map_part.rsplit("_", 1)
     model = ModelSettings.from_config(sim)
     with xr.open_dataset(snakemake.input.base) as ds:
-        base = base_gait_from_dataset(ds.load(), model)
-    out = map_part_dataset(
+        base = unpack_base_gait(ds.load(), model)
+    out = run_map_part(
         model,
         ControllerScheduleSettings.from_config(sim["controller"]),
         StepdownSettings.from_config(sim["stepdown"]),

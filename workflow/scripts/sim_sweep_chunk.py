@@ -6,7 +6,7 @@ from vprun.logs import script_logging
 from vprun.outputs import write_netcdf
 from vprun.provenance import netcdf_provenance
 from vprun.settings import ModelSettings, StepdownSettings
-from vprun.studies.sweep_run import sweep_chunk_dataset
+from vprun.studies.sweep_run import run_sweep_chunk
 from vprun.tslip.engine import compile_kernels
 
 with script_logging(snakemake.log[0]) as log:
@@ -14,7 +14,7 @@ with script_logging(snakemake.log[0]) as log:
     log.info("start-up: %.2f s CPU (interpreter, imports, numba cache)", time.process_time())
     points = [tuple(p) for p in snakemake.params.points]
     sim = snakemake.params.sim
-    ds = sweep_chunk_dataset(
+    ds = run_sweep_chunk(
         points, ModelSettings.from_config(sim), StepdownSettings.from_config(sim["stepdown"])
     )
     log.info(
