@@ -142,21 +142,51 @@ def _check(paths: list[Path], out: Path) -> dict:
     return json.loads(out.read_text()), proc
 
 
+#: The one check the compliance checker cannot evaluate on a string-valued coordinate variable
+#: (``condition`` of the experimental files, so that ``.sel(condition="V10")`` works with plain
+#: xarray; docs/glossary.md says why): it raises "unsupported operand type(s) for -: 'str' and
+#: 'str'" instead of scoring. Every other check must run and pass.
+STRING_COORDINATE_CHECK = "check_coordinate_variables_strict_monotonicity"
+
+
+def _string_dimension_coordinates(path: Path) -> list[str]:
+    with netCDF4.Dataset(path) as nc:
+        return [n for n in nc.dimensions if n in nc.variables and nc.variables[n].dtype is str]
+
+
+def _checker_exceptions(stdout: str) -> list[str]:
+    """The checks that raised, from the checker's "exceptions occurred" warning."""
+    import re
+
+    return sorted(set(re.findall(r"^cf:1\.10\.(\w+):", stdout, flags=re.MULTILINE)))
+
+
 @pytest.mark.integration
 def test_every_netcdf_of_a_small_build_passes_the_cf_checker(small_build, tmp_path):
     files = sorted((small_build / "results").rglob("*.nc"))
     assert len(files) >= 10, files  # preprocessed subjects, simulations, comparison
-    report, proc = _check(files, tmp_path / "cf.json")
-    problems = {}
-    for name, result in report.items():
-        suite = result["cf:1.10"]
-        for priority in ("high_priorities", "medium_priorities"):
-            for item in suite.get(priority, []):
-                msgs = [m for m in item.get("msgs", []) if m]
-                if item.get("value") and item["value"][0] < item["value"][1] and msgs:
-                    problems.setdefault(name, []).extend(f"{item['name']}: {m}" for m in msgs)
-    assert not problems, json.dumps(problems, indent=1)[:6000]
-    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    labelled = [f for f in files if _string_dimension_coordinates(f)]
+    numeric = [f for f in files if f not in labelled]
+    assert labelled and numeric, (labelled, numeric)
+    # one checker run per group: its exit code and warnings are per run, not per file
+    for group, name in ((numeric, "numeric"), (labelled, "labelled")):
+        report, proc = _check(group, tmp_path / f"cf-{name}.json")
+        assert sorted(report) == sorted(map(str, group)), "a file is missing from the report"
+        problems = {}
+        for path, result in report.items():
+            suite = result["cf:1.10"]
+            assert suite["scored_points"] == suite["possible_points"] > 100, path
+            for priority in ("high_priorities", "medium_priorities"):
+                for item in suite.get(priority, []):
+                    msgs = [m for m in item.get("msgs", []) if m]
+                    if item.get("value") and item["value"][0] < item["value"][1] and msgs:
+                        problems.setdefault(path, []).extend(f"{item['name']}: {m}" for m in msgs)
+        assert not problems, json.dumps(problems, indent=1)[:6000]
+        raised = _checker_exceptions(proc.stdout)
+        if name == "numeric":
+            assert proc.returncode == 0 and not raised, proc.stdout[-3000:] + proc.stderr[-3000:]
+        else:
+            assert raised == [STRING_COORDINATE_CHECK], proc.stdout[-3000:]
     for path in files:
         with netCDF4.Dataset(path) as nc:
             missing = [g for g in GLOBALS if g not in nc.ncattrs()]
