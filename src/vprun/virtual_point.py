@@ -2,7 +2,9 @@
 
 The experiment (GRF lines of a measured stance), the synthetic generator (the VP its analysis
 will find) and the TSLIP model (the VP of a simulated stance) all call
-:func:`vp_least_squares`, with one array layout: one row per line, columns (x, z).
+:func:`vp_least_squares`, with one array layout: one row per line, columns (x, z);
+:func:`vp_least_squares_batch` is the same estimator over a stack of line sets (one call for
+all steps of a simulated gait), with the same numerical result.
 It lives at the top of the package because the experimental and the simulation halves never
 import each other.
 """
@@ -11,7 +13,12 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["DegenerateLinesError", "unit_directions", "vp_least_squares"]
+__all__ = [
+    "DegenerateLinesError",
+    "unit_directions",
+    "vp_least_squares",
+    "vp_least_squares_batch",
+]
 
 
 class DegenerateLinesError(ValueError):
@@ -82,3 +89,78 @@ def vp_least_squares(points, directions, /) -> np.ndarray:
             f"(smallest eigenvalue {eig[0]:.3g} for {p.shape[0]} lines)"
         )
     return np.linalg.solve(a, b) + centre
+
+
+def vp_least_squares_batch(points, directions, /) -> np.ndarray:
+    """:func:`vp_least_squares` of a stack of line sets, in one vectorised call.
+
+    Item ``k`` is the line set ``points[k]``, ``directions[k]`` (all items with the same number
+    of lines). Each item goes through the same operations as :func:`vp_least_squares`, in the
+    same order (the reductions run over the line axis of each item), so the result equals the
+    item-by-item one; ``tests/test_exp_virtual_point.py`` checks that.
+
+    Parameters
+    ----------
+    points : array_like, shape (k, n, 2)
+        A point on each line of each item (m), (x, z).
+    directions : array_like, shape (k, n, 2)
+        Direction of each line, any length.
+
+    Returns
+    -------
+    numpy.ndarray, shape (k, 2)
+        The VP (x, z) of each item, same frame and unit as ``points``.
+
+    Raises
+    ------
+    DegenerateLinesError
+        As :func:`vp_least_squares`, for the first item whose lines are degenerate (the message
+        names the item).
+    """
+    p = np.asarray(points, dtype=float)
+    d = np.asarray(directions, dtype=float)
+    if p.ndim != 3 or p.shape[2] != 2 or d.shape != p.shape:
+        raise ValueError(
+            f"points and directions must both have shape (k, n, 2), got {p.shape} and {d.shape}"
+        )
+    n = p.shape[1]
+    if p.shape[0] == 0:
+        return np.empty((0, 2))
+    if n < 2:
+        raise DegenerateLinesError(f"a virtual point needs at least 2 lines, got {n}")
+    finite = np.all(np.isfinite(p), axis=(1, 2)) & np.all(np.isfinite(d), axis=(1, 2))
+    if not finite.all():
+        k = int(np.argmin(finite))
+        raise DegenerateLinesError(f"force lines contain non-finite values (item {k})")
+    # line axis first: every sum over the lines is then one sequential pass over contiguous
+    # rows, in the order vp_least_squares sums them (numpy adds rows of an axis-0 reduction one
+    # after the other), so the results are the same bits, at a fraction of the cost
+    p = np.ascontiguousarray(p.transpose(1, 0, 2))
+    d = np.ascontiguousarray(d.transpose(1, 0, 2))
+    sq = d * d
+    norm = np.sqrt(sq[..., 0] + sq[..., 1])  # numpy.linalg.norm(d, axis=1) of one item
+    if np.any(norm == 0):
+        k = int(np.argmax(np.any(norm == 0, axis=0)))
+        raise DegenerateLinesError(f"force lines need finite, non-zero directions (item {k})")
+    u = d / norm[..., None]
+    centre = p.sum(axis=0) / n  # numpy's mean: the sum, divided by the count
+    q = p - centre[None]
+    ux, uz = u[..., 0], u[..., 1]
+    proj = np.empty((n, p.shape[1], 2, 2))  # I - u u^T
+    proj[..., 0, 0] = 1.0 - ux * ux
+    proj[..., 0, 1] = 0.0 - ux * uz
+    proj[..., 1, 0] = 0.0 - uz * ux
+    proj[..., 1, 1] = 1.0 - uz * uz
+    a = proj.sum(axis=0)
+    # b = sum_n P_n q_n, summed as einsum("nij,nj->i") of vp_least_squares does (each line's
+    # two products added, then the lines in order)
+    b = (proj[..., 0] * q[..., None, 0] + proj[..., 1] * q[..., None, 1]).sum(axis=0)
+    eig = np.linalg.eigvalsh(a)
+    bad = eig[:, 0] < _MIN_RELATIVE_EIGENVALUE * n
+    if bad.any():
+        k = int(np.argmax(bad))
+        raise DegenerateLinesError(
+            "force lines are (nearly) parallel: no unique virtual point "
+            f"(item {k}: smallest eigenvalue {eig[k, 0]:.3g} for {n} lines)"
+        )
+    return np.linalg.solve(a, b[:, :, None])[:, :, 0] + centre
