@@ -4,7 +4,6 @@ V0 and C10 trial, VPz and R^2 by condition, mean ± s.e. GRF over normalised sta
 import logging
 from pathlib import Path
 
-import numpy as np
 import pandas as pd
 import xarray as xr
 
@@ -44,10 +43,7 @@ with script_logging(snakemake.log[0]):
             continue
         with xr.open_dataset(nc_by_subject[row["subject"]]) as ds:
             ds = ds.load()
-        match = np.flatnonzero(
-            (ds["condition"].values == cond) & (ds["trial_number"].values == int(row["trial"]))
-        )
-        examples.append((cond, ds, int(match[0]), row))
+        examples.append((cond, ds, int(row["trial"]), row))
     settings = AnalysisSettings.from_config(snakemake.params.analysis)
     save(plot_grf_vectors(examples, settings=settings), "grf_vectors")
 
@@ -56,9 +52,9 @@ with script_logging(snakemake.log[0]):
     )
     save(plot_vp_by_condition(vp, conditions=conditions, step=0), "vp_by_condition")
 
-    datasets = []
+    subjects = []
     for path in snakemake.input.nc:
         with xr.open_dataset(path) as ds:
-            datasets.append(ds[["condition", "norm_grf_x_bw", "norm_grf_z_bw"]].load())
-    curves, phase = mean_grf_curves(datasets, conditions=conditions, step=0)
+            subjects.append(ds[["trial_present", "norm_grf_x_bw", "norm_grf_z_bw"]].load())
+    curves, phase = mean_grf_curves(subjects, conditions=conditions, step=0)
     save(plot_mean_grf(curves, phase, conditions=conditions), "grf_mean")
