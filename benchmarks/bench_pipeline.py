@@ -170,7 +170,7 @@ def clean_build_breakdown(work: Path, cpu_log: Path) -> dict:
         per_rule[j["rule"]]["n_jobs"] += 1
         per_rule[j["rule"]]["wall_s"] += j["end_s"] - j["start_s"]
     dot = subprocess.run(
-        [str(BIN / "snakemake"), "--rulegraph", "-F"],
+        [str(BIN / "snakemake"), "-c2", "--rulegraph", "-F"],
         cwd=work,
         capture_output=True,
         text=True,
