@@ -7,10 +7,11 @@
 that dataset back and returns the trial-level per-stance table, the per-condition VP/R^2 table
 and per-condition medians.
 
-Why this size (about 510 lines): the layout of ``preprocessed/{subject}.nc`` -- the table of its
-variables (``_STEP_VARS``, some 100 lines of units and long names), the writer
-(:func:`pack_subject`) and the readers (:func:`open_preprocessed`, :func:`trial_steps`) -- stays
-in one module, so that what is written and what is read back cannot drift apart.
+Why this size (about 510 lines): the layout of ``preprocessed/{subject}.nc`` -- the tables of
+its variables with units and long names (``_STEP_VARS``, ``_NORMALISED_META``, ``_RAW_META``),
+the writer (:func:`pack_subject`, some 140 lines) and the readers (:func:`open_preprocessed`,
+:func:`trial_steps`) -- stays in one module, so that what is written and what is read back
+cannot drift apart.
 """
 
 from __future__ import annotations
