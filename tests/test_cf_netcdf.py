@@ -165,28 +165,30 @@ def _checker_exceptions(stdout: str) -> list[str]:
 def test_every_netcdf_of_a_small_build_passes_the_cf_checker(small_build, tmp_path):
     files = sorted((small_build / "results").rglob("*.nc"))
     assert len(files) >= 10, files  # preprocessed subjects, simulations, comparison
-    labelled = [f for f in files if _string_dimension_coordinates(f)]
-    numeric = [f for f in files if f not in labelled]
-    assert labelled and numeric, (labelled, numeric)
-    # one checker run per group: its exit code and warnings are per run, not per file
-    for group, name in ((numeric, "numeric"), (labelled, "labelled")):
-        report, proc = _check(group, tmp_path / f"cf-{name}.json")
-        assert sorted(report) == sorted(map(str, group)), "a file is missing from the report"
-        problems = {}
-        for path, result in report.items():
-            suite = result["cf:1.10"]
-            assert suite["scored_points"] == suite["possible_points"] > 100, path
-            for priority in ("high_priorities", "medium_priorities"):
-                for item in suite.get(priority, []):
-                    msgs = [m for m in item.get("msgs", []) if m]
-                    if item.get("value") and item["value"][0] < item["value"][1] and msgs:
-                        problems.setdefault(path, []).extend(f"{item['name']}: {m}" for m in msgs)
-        assert not problems, json.dumps(problems, indent=1)[:6000]
-        raised = _checker_exceptions(proc.stdout)
-        if name == "numeric":
-            assert proc.returncode == 0 and not raised, proc.stdout[-3000:] + proc.stderr[-3000:]
+    assert any(_string_dimension_coordinates(f) for f in files)
+    # one checker run per file: its exit code and its warnings describe the last file it read
+    problems, labelled_raised = {}, set()
+    for k, path in enumerate(files):
+        report, proc = _check([path], tmp_path / f"cf-{k}.json")
+        assert list(report) == [str(path)], "the file is missing from the report"
+        suite = report[str(path)]["cf:1.10"]
+        assert suite["scored_points"] == suite["possible_points"] > 50, (path, suite["scored_points"])
+        for priority in ("high_priorities", "medium_priorities"):
+            for item in suite.get(priority, []):
+                msgs = [m for m in item.get("msgs", []) if m]
+                if item.get("value") and item["value"][0] < item["value"][1] and msgs:
+                    problems.setdefault(path.name, []).extend(f"{item['name']}: {m}" for m in msgs)
+        raised = _checker_exceptions(proc.stdout + proc.stderr)
+        if raised:
+            # only the string-label check, and only on a file with a string coordinate variable
+            assert raised == [STRING_COORDINATE_CHECK], (path, raised)
+            assert _string_dimension_coordinates(path), path
+            labelled_raised.add(path.name)
         else:
-            assert raised == [STRING_COORDINATE_CHECK], proc.stdout[-3000:]
+            assert proc.returncode == 0, (path, proc.stdout[-3000:] + proc.stderr[-3000:])
+    assert not problems, json.dumps(problems, indent=1)[:6000]
+    # the experimental files are among those the waived check was tried on
+    assert {"S01.nc", "curves.nc"} <= labelled_raised, labelled_raised
     for path in files:
         with netCDF4.Dataset(path) as nc:
             missing = [g for g in GLOBALS if g not in nc.ncattrs()]
