@@ -126,6 +126,8 @@ NOT_CONFIG = {
     # provenance records the parameters as given (JSON and their hash); it reads no setting
     ("vprun/provenance.py", "config_hash", "config"),
     ("vprun/provenance.py", "provenance_record", "config"),
+    # the config record of results/config.yaml: the config as given, data.local_path replaced
+    ("vprun/provenance.py", "recorded_config", "config"),
     ("vprun/provenance.py", "netcdf_provenance", "parameters"),
     # the global attributes that netcdf_provenance returns, written as they are
     ("vprun/outputs.py", "write_netcdf", "provenance"),
