@@ -99,22 +99,22 @@ def test_exclusions_are_recorded_with_reasons(processed):
 
 def test_netcdf_has_trials_units_and_round_trips(processed):
     ds, back, _ = processed
-    assert back.sizes["trial"] == 8 and back.sizes["phase"] == 101
-    assert list(back["condition"].values) == ["V0", "V0", "V10", "V10", "C0", "C0", "C10", "C10"]
+    sizes = dict(back.sizes)
+    assert sizes.pop("sample") > 0
+    assert sizes == {"condition": 4, "trial": 2, "step": 2, "phase": 101}
+    assert list(back["condition"].values) == ["V0", "V10", "C0", "C10"]
+    assert list(back["trial"].values) == [1, 2] and back["n_trials"].values.tolist() == [2] * 4
+    assert (back["trial_present"].values == 1).all()
     for name, var in back.data_vars.items():
         assert "long_name" in var.attrs, name
         if var.dtype.kind in "fiu":
             assert "units" in var.attrs, name
     np.testing.assert_array_equal(back["raw_grf_z_n"].values, ds["raw_grf_z_n"].values)
     assert back["plate_surface_z_m"].sel(step=0).values.tolist() == [
-        0.0,
-        0.0,
-        -0.1,
-        -0.1,
-        -0.1,
-        -0.1,
-        -0.1,
-        -0.1,
+        [0.0, 0.0],
+        [-0.1, -0.1],
+        [-0.1, -0.1],
+        [-0.1, -0.1],
     ]
     # the factory writes the load on the plate (action): the sign applied is -1 on every plate
     assert back["grf_sign"].dtype == np.int8 and (back["grf_sign"].values == -1).all()
@@ -156,6 +156,8 @@ def test_subject_without_usable_trials_gives_an_empty_dataset(subject_files, tmp
     rows = subject_files[subject_files["trial"] >= 3]
     ds, excluded = preprocess_subject(rows, settings=PreprocessSettings())
     assert ds.sizes["trial"] == 0 and len(excluded) == 5
+    assert list(ds["condition"].values) == ["V0", "V10", "C0", "C10"]
+    assert ds["n_trials"].values.tolist() == [0, 0, 0, 0]
     write_netcdf(ds, tmp_path / "empty.nc")
     with xr.open_dataset(tmp_path / "empty.nc") as back:
         stances, vp, gait = analyse_subject(back.load(), settings=AnalysisSettings())
@@ -190,12 +192,7 @@ def test_figures_render(processed, tmp_path):
     row = representative_trial(stances, condition="V0", step=0)
     spreads = stances[(stances.condition == "V0") & (stances.step == 0)]["vp_spread_90_m"]
     assert abs(row["vp_spread_90_m"] - spreads.median()) == (spreads - spreads.median()).abs().min()
-    idx = int(
-        np.flatnonzero(
-            (back["condition"].values == "V0") & (back["trial_number"].values == row["trial"])
-        )[0]
-    )
-    fig = plot_grf_vectors([("V0", back, idx, row)], settings=AnalysisSettings())
+    fig = plot_grf_vectors([("V0", back, int(row["trial"]), row)], settings=AnalysisSettings())
     save_figure(fig, [tmp_path / "v.png", tmp_path / "v.pdf"])
     save_figure(plot_vp_by_condition(vp, conditions=["V0", "V10", "C10"]), [tmp_path / "b.png"])
     curves, phase = mean_grf_curves([back], conditions=["V0", "V10", "C10"])
@@ -209,19 +206,28 @@ def test_figures_render(processed, tmp_path):
 
 
 def _broken_copy(back: xr.Dataset, path) -> tuple[xr.Dataset, int]:
-    """A preprocessed file in which one V10 trial's step-0 stance has no samples (n_samples 0)."""
+    """A preprocessed file in which one V10 trial's step-0 stance has no samples (n_samples 0).
+
+    Returns the file as read back and the broken trial's number.
+    """
     bad = back.copy(deep=True)
-    i = int(np.flatnonzero(bad["condition"].values == "V10")[0])
-    bad["n_samples"].values[i, list(bad["step"].values).index(0)] = 0
+    v10 = bad.sel(condition="V10")
+    trial = int(v10["trial"].values[np.flatnonzero(v10["trial_present"].values)[0]])
+    slot = (
+        list(bad["condition"].values).index("V10"),
+        list(bad["trial"].values).index(trial),
+        list(bad["step"].values).index(0),
+    )
+    bad["n_samples"].values[slot] = 0
     write_netcdf(bad, path)
     with xr.open_dataset(path) as stored:
-        return stored.load(), i
+        return stored.load(), trial
 
 
 def test_a_trial_whose_analysis_fails_becomes_an_exclusion_row(processed, tmp_path):
     _, back, _ = processed
-    bad, i = _broken_copy(back, tmp_path / "S01.nc")
-    broken_file = str(bad["source_file"].values[i])
+    bad, trial = _broken_copy(back, tmp_path / "S01.nc")
+    broken_file = str(bad["source_file"].sel(condition="V10", trial=trial).values)
     # without a list to record into, the error propagates (nothing is dropped silently)
     with pytest.raises(IndexError):
         analyse_subject(bad, settings=AnalysisSettings())
@@ -233,12 +239,12 @@ def test_a_trial_whose_analysis_fails_becomes_an_exclusion_row(processed, tmp_pa
     assert (row["subject"], row["condition"], row["trial"], row["file"]) == (
         "S01",
         "V10",
-        int(bad["trial_number"].values[i]),
+        trial,
         broken_file,
     )
     assert row["reason"].startswith(f"unexpected IndexError while analysing {broken_file}: ")
     # the other trials are analysed as before; the broken one is in no table
-    assert len(stances) == 2 * (back.sizes["trial"] - 1)
+    assert len(stances) == 2 * (int(back["trial_present"].sum()) - 1)
     assert broken_file not in set(stances["file"])
     v10 = vp[(vp["condition"] == "V10") & (vp["dataset"] == 90)]
     assert (v10["n_trials"] == 1).all()
@@ -292,13 +298,14 @@ def test_the_virtual_point_job_records_an_analysis_failure_in_excluded_trials(
     results = tmp_path / "results"
     nc = results / "exp" / "preprocessed" / "S01.nc"
     nc.parent.mkdir(parents=True)
-    bad, i = _broken_copy(back, nc)
+    bad, trial = _broken_copy(back, nc)
     _run_virtual_point_job(results, subject_files, pre_excluded)
     table = pd.read_csv(results / "exp/excluded_trials.csv", dtype={"subject": str})
     assert list(table.columns) == EXCLUSION_COLUMNS
     assert len(table) == len(pre_excluded) + 1
     last = table.iloc[-1]
-    assert last["file"] == str(bad["source_file"].values[i]) and last["condition"] == "V10"
+    assert last["file"] == str(bad["source_file"].sel(condition="V10", trial=trial).values)
+    assert last["condition"] == "V10" and last["trial"] == trial
     assert "unexpected IndexError while analysing" in last["reason"]
     counts = pd.read_csv(results / "exp/trial_counts.csv").set_index("condition")
     assert counts.loc["V10", "n_listed"] == 2
@@ -321,7 +328,7 @@ def test_a_job_whose_analysis_fails_for_every_trial_fails_loudly(
     write_netcdf(bad, nc)
     with pytest.raises(AllTrialsExcludedError) as info:
         _run_virtual_point_job(results, subject_files, pre_excluded)
-    n_listed, n_used = len(subject_files), back.sizes["trial"]
+    n_listed, n_used = len(subject_files), int(back["trial_present"].sum())
     assert (
         f"every trial of the dataset was excluded ({n_listed} listed, 0 used, {n_listed} excluded)"
         in str(info.value)

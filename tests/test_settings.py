@@ -120,13 +120,18 @@ def test_invalid_values_are_refused_with_the_key():
 
 SRC = ROOT / "src" / "vprun"
 #: modules whose job is the config itself
-CONFIG_MODULES = {"vprun/settings.py", "vprun/config.py", "vprun/_config_guard.py"}
+CONFIG_MODULES = {
+    "vprun/settings.py",
+    "vprun/_sections.py",
+    "vprun/config.py",
+    "vprun/_config_guard.py",
+}
 #: public functions that take a mapping that is not a config section, each with the reason
 NOT_CONFIG = {
     # provenance records the parameters as given (JSON and their hash); it reads no setting
     ("vprun/provenance.py", "config_hash", "config"),
     ("vprun/provenance.py", "provenance_record", "config"),
-    # the config record of results/config.yaml: the config as given, data.local_path replaced
+    # the config document as results/config.yaml records it (data.local_path replaced)
     ("vprun/provenance.py", "recorded_config", "config"),
     ("vprun/provenance.py", "netcdf_provenance", "parameters"),
     # the global attributes that netcdf_provenance returns, written as they are

@@ -4,7 +4,7 @@ from vprun.logs import script_logging
 from vprun.outputs import write_netcdf
 from vprun.provenance import netcdf_provenance
 from vprun.settings import ModelSettings
-from vprun.tslip.datasets import base_gait_dataset, solve_model_base_gait
+from vprun.tslip.datasets import pack_base_gait, solve_model_base_gait
 
 with script_logging(snakemake.log[0]) as log:
     sim = snakemake.params.sim
@@ -17,6 +17,4 @@ with script_logging(snakemake.log[0]) as log:
         bg.theta_l,
         bg.excursion,
     )
-    write_netcdf(
-        base_gait_dataset(bg, model), snakemake.output.nc, provenance=netcdf_provenance(sim)
-    )
+    write_netcdf(pack_base_gait(bg, model), snakemake.output.nc, provenance=netcdf_provenance(sim))

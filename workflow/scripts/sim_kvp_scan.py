@@ -6,7 +6,7 @@ from vprun.logs import script_logging
 from vprun.outputs import write_netcdf
 from vprun.provenance import netcdf_provenance
 from vprun.settings import KvpScanSettings, MaxDropSettings, StepdownSettings
-from vprun.studies.scan import combine_scan, max_drop_dataset
+from vprun.studies.scan import combine_scan, pack_max_drop
 
 with script_logging(snakemake.log[0]) as log:
     sim = snakemake.params.sim
@@ -30,7 +30,7 @@ with script_logging(snakemake.log[0]) as log:
     )
     write_netcdf(scan, snakemake.output.nc, provenance=netcdf_provenance(sim))
     write_netcdf(
-        max_drop_dataset(scan, MaxDropSettings.from_config(sim["max_drop"]), recovery_tol=tol),
+        pack_max_drop(scan, MaxDropSettings.from_config(sim["max_drop"]), recovery_tol=tol),
         snakemake.output.max_drop,
         provenance=netcdf_provenance(sim),
     )

@@ -13,8 +13,8 @@ from vprun.settings import (
     StepdownSettings,
 )
 from vprun.studies.controller import evaluate_settings, scan_settings
-from vprun.studies.scan import scan_part_dataset
-from vprun.tslip.datasets import base_gait_from_dataset
+from vprun.studies.scan import pack_scan_part
+from vprun.tslip.datasets import unpack_base_gait
 
 with script_logging(snakemake.log[0]) as log:
     sim = snakemake.params.sim
@@ -23,7 +23,7 @@ with script_logging(snakemake.log[0]) as log:
     scan = KvpScanSettings.from_config(sim["k_vp_scan"])
     stepdown = StepdownSettings.from_config(sim["stepdown"])
     with xr.open_dataset(snakemake.input.base) as ds:
-        base = base_gait_from_dataset(ds.load(), model)
+        base = unpack_base_gait(ds.load(), model)
     settings = [s for s in scan_settings(scan) if s["trunk_measure"] == measure]
     dzs = [float(v) for v in stepdown.dz_m if float(v) < 0]
     log.info(
@@ -39,7 +39,7 @@ with script_logging(snakemake.log[0]) as log:
         claims=ClaimsSettings.from_config(sim["claims"]),
         log=log,
     )
-    part = scan_part_dataset(results, dzs, within_steps=int(scan.within_steps))
+    part = pack_scan_part(results, dzs, within_steps=int(scan.within_steps))
     write_netcdf(
         part, snakemake.output.nc, provenance=netcdf_provenance({"sim": sim, "measure": measure})
     )

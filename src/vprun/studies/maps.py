@@ -34,7 +34,7 @@ from vprun.tslip.configure import solve_model_base_gait
 from vprun.tslip.gait import BaseGait
 from vprun.tslip.recovery import recovery_measure
 
-__all__ = ["MAPS", "map_axes", "map_part_points", "map_part_dataset", "combine_maps"]
+__all__ = ["MAPS", "map_axes", "map_part_points", "run_map_part", "combine_maps"]
 
 #: map name -> (first axis, second axis)
 MAPS = {
@@ -75,7 +75,7 @@ def _setting(
     return {"k_vp": u, "k_xdot_at_10cm": v, "k_xdot_at_40cm": v}, float(maps.kvp_kxdot_dz_m), None
 
 
-def map_part_dataset(
+def run_map_part(
     model: ModelSettings,
     schedule: ControllerScheduleSettings,
     stepdown: StepdownSettings,
