@@ -17,9 +17,9 @@ Definitions (see config/README.md, "Simulation"):
   in the non-rotating frame centred at the hip (as the experiment estimates it).
 
 All steps of a gait are processed at once (:func:`gait_quantities`: one compiled call for the
-GRF and leg outputs of every sample, the rest vectorised over steps), so post-processing a gait
-costs less than simulating it; :func:`step_quantities` and :func:`stance_series` are its
-one-step rows.
+GRF and leg outputs of every sample, the VP of every step in one batched least-squares call,
+the rest vectorised over steps), so post-processing a gait costs less than simulating it;
+:func:`step_quantities` and :func:`stance_series` are its one-step rows.
 """
 
 from __future__ import annotations
@@ -30,7 +30,7 @@ import numpy as np
 
 from vprun.tslip.gait import StepResult
 from vprun.tslip.model import TSLIPParams, stance_outputs_stacked
-from vprun.virtual_point import vp_least_squares
+from vprun.virtual_point import vp_least_squares, vp_least_squares_batch
 
 __all__ = [
     "STEP_VARIABLES",
@@ -39,6 +39,7 @@ __all__ = [
     "step_quantities",
     "stance_series",
     "vp_least_squares_hip",
+    "vp_least_squares_hip_batch",
 ]
 
 #: name -> (units, long_name) of the per-step scalars
@@ -111,6 +112,71 @@ def vp_least_squares_hip(
     pz = out["foot_z"][keep] - hz[keep]
     sol = vp_least_squares(np.column_stack([px, pz]), np.column_stack([fx[keep], fz[keep]]))
     return float(sol[0]), float(sol[1])
+
+
+def vp_least_squares_hip_batch(
+    samples: np.ndarray,
+    grf_x: np.ndarray,
+    grf_z: np.ndarray,
+    foot: np.ndarray,
+    *,
+    r_hc: float,
+) -> np.ndarray:
+    """:func:`vp_least_squares_hip` of many stances at once (the same numbers, row by row).
+
+    Parameters
+    ----------
+    samples : array (k, n, >= 3)
+        Stance states of ``k`` steps at ``n`` samples (x, z, theta first; m, rad).
+    grf_x, grf_z : array (k, n)
+        GRF at the samples (N).
+    foot : array (k, 2)
+        Foot position (x, z) of each step (m).
+    r_hc : float
+        Hip-to-CoM distance (m).
+
+    Returns
+    -------
+    numpy.ndarray (k, 2)
+        VP (x, z) relative to the hip, hip-centred non-rotating frame (m).
+
+    Notes
+    -----
+    Steps whose lines of zero force (skipped, as in :func:`vp_least_squares_hip`) sit at the
+    same samples are solved together by :func:`vprun.virtual_point.vp_least_squares_batch`; a
+    gait has one or two such patterns (touch-down, and take-off when its force is zero).
+    """
+    samples = np.asarray(samples, dtype=float)
+    k = samples.shape[0]
+    out = np.empty((k, 2))
+    if k == 0:
+        return out
+    hx = samples[..., 0] + r_hc * np.sin(samples[..., 2])
+    hz = samples[..., 1] - r_hc * np.cos(samples[..., 2])
+    norm = np.hypot(grf_x, grf_z)
+    keep = norm > 1e-9 * np.maximum(norm.max(axis=1), 1.0)[:, None]
+    groups: dict[bytes, list[int]] = {}
+    for row, key in enumerate(np.packbits(keep, axis=1)):
+        groups.setdefault(key.tobytes(), []).append(row)
+    for members in groups.values():
+        rows = np.array(members)
+        cols = np.flatnonzero(keep[members[0]])
+        # foot relative to the hip at each kept sample
+        px = foot[rows, 0][:, None] - hx[np.ix_(rows, cols)]
+        pz = foot[rows, 1][:, None] - hz[np.ix_(rows, cols)]
+        out[rows] = vp_least_squares_batch(
+            np.stack([px, pz], axis=-1),
+            np.stack([grf_x[np.ix_(rows, cols)], grf_z[np.ix_(rows, cols)]], axis=-1),
+        )
+    return out
+
+
+def _as_slice(index: np.ndarray) -> np.ndarray | slice:
+    """``index`` (ascending row numbers) as a slice when the rows are consecutive (as in a gait
+    without failed steps): the same rows, without fancy indexing's copies."""
+    if index.size and index[-1] - index[0] + 1 == index.size:
+        return slice(int(index[0]), int(index[-1]) + 1)
+    return index
 
 
 def _refined_max(values: np.ndarray) -> np.ndarray:
@@ -194,8 +260,8 @@ def gait_quantities(
     ok = np.array([s.ok for s in steps])
     if not ok.any():
         return q, series
-    idx = rows[ok]
-    done = [steps[i] for i in idx]
+    idx = _as_slice(rows[ok])
+    done = [steps[i] for i in rows[ok]]
     td = np.array([s.touchdown for s in done])
     to = np.array([s.takeoff for s in done])
     gxs = np.array([s.grf_x_zero_state for s in done])
@@ -231,15 +297,16 @@ def gait_quantities(
     q["hip_work_neg_j"][idx] = w_hip - w_pos
     q["energy_change_j"][idx] = _energy(np.array([s.next_apex for s in done]), params) - e_apex[idx]
     # quantities from the stance samples: steps with the common number of samples
-    sampled = [i for i in idx if steps[i].samples.shape[0] == n_samples]
+    sampled = [i for i in rows[ok] if steps[i].samples.shape[0] == n_samples]
     if n_samples == 0 or not sampled:
         return q, series
-    sampled = np.array(sampled)
-    y = np.stack([steps[i].samples for i in sampled])
-    out = stance_outputs_stacked(y, np.stack([steps[i].stance_params for i in sampled]))
+    sampled_rows = sampled
+    sampled = _as_slice(np.array(sampled_rows))
+    y = np.stack([steps[i].samples for i in sampled_rows])
+    out = stance_outputs_stacked(y, np.stack([steps[i].stance_params for i in sampled_rows]))
     gx, gz, leg = out["grf_x"], out["grf_z"], out["leg_length"]
     th = y[..., 2]
-    zg = np.array([steps[i].z_ground for i in sampled])[:, None]
+    zg = np.array([steps[i].z_ground for i in sampled_rows])[:, None]
     fxy = foot[sampled]
     series["com_x_m"][sampled] = y[..., 0] - fxy[:, :1]
     series["com_z_m"][sampled] = y[..., 1] - zg
@@ -264,18 +331,10 @@ def gait_quantities(
         defl = _refined_max(l0 - leg)
         q["leg_deflection_m"][sampled] = defl
         q["spring_energy_max_j"][sampled] = 0.5 * k_leg * defl * defl
-        # one call of the package's VP estimator per step (its checks reject degenerate lines)
-        for row, i in enumerate(sampled):
-            q["vp_hip_x_m"][i], q["vp_hip_z_m"][i] = vp_least_squares_hip(
-                y[row],
-                {
-                    "grf_x": gx[row],
-                    "grf_z": gz[row],
-                    "foot_x": np.full(n_samples, fxy[row, 0]),
-                    "foot_z": np.full(n_samples, fxy[row, 1]),
-                },
-                r_hc=params.hip_to_com_m,
-            )
+        # the package's VP estimator, batched over the steps (the same result as step by step)
+        vp = vp_least_squares_hip_batch(y, gx, gz, fxy, r_hc=params.hip_to_com_m)
+        q["vp_hip_x_m"][sampled] = vp[:, 0]
+        q["vp_hip_z_m"][sampled] = vp[:, 1]
     return q, series
 
 
