@@ -172,7 +172,10 @@ def test_every_netcdf_of_a_small_build_passes_the_cf_checker(small_build, tmp_pa
         report, proc = _check([path], tmp_path / f"cf-{k}.json")
         assert list(report) == [str(path)], "the file is missing from the report"
         suite = report[str(path)]["cf:1.10"]
-        assert suite["scored_points"] == suite["possible_points"] > 50, (path, suite["scored_points"])
+        assert suite["scored_points"] == suite["possible_points"] > 50, (
+            path,
+            suite["scored_points"],
+        )
         for priority in ("high_priorities", "medium_priorities"):
             for item in suite.get(priority, []):
                 msgs = [m for m in item.get("msgs", []) if m]
