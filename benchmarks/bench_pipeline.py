@@ -12,7 +12,8 @@ Measures, in a temporary copy of the project with the default (paper-scale) conf
 * a no-op rerun, best of three (issue 14 target ≤ 2 s, also where the SLURM client tools are
   installed but no controller answers; the record says whether ``scontrol`` is installed and
   whether the SLURM executor plugin is),
-* the rerun after changing ``simulation.controller.k_vp`` (target ≤ 60 s),
+* the rerun after changing ``simulation.controller.k_vp`` by +0.025 (target ≤ 60 s; the default
+  is 0, so the former x 1.1 changed nothing),
 
 and, with ``--twice``, a second clean build in another copy whose
 ``results/MANIFEST.sha256`` must equal the first (issue 6: two clean builds of
@@ -225,7 +226,7 @@ def main() -> None:
         cfg = yaml.safe_load((work / "config" / "config.yaml").read_text())
         k_vp = cfg["simulation"]["controller"]["k_vp"]
         (work / "kvp.yaml").write_text(
-            yaml.safe_dump({"simulation": {"controller": {"k_vp": k_vp * 1.1}}})
+            yaml.safe_dump({"simulation": {"controller": {"k_vp": k_vp + 0.025}}})
         )
         loads["before_k_vp"] = _load()
         c0 = _cpu_children()
