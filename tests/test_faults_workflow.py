@@ -195,7 +195,7 @@ def test_a_dataset_without_c10_trials_runs_through(small_build, tmp_path):
     assert (table.loc[table["condition"] != "C10", "n"] == 3).all()
     for name in ("grf_vectors", "vp_by_condition", "grf_mean"):
         assert (work / f"results/figures/exp_{name}.png").stat().st_size > 1000, name
-    log = (work / "logs/exp/figures.log").read_text()
+    log = (work / "logs/exp/fig_grf_vectors.log").read_text()
     assert "no stance with a VP for condition C10, step 0" in log
     anova = pd.read_csv(work / "results/exp/stats_rm_anova.csv")
     assert (

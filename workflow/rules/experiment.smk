@@ -167,40 +167,56 @@ register_targets(
 )
 
 
-# One job draws the three experimental figures (a job's start-up, Python with matplotlib, pandas
-# and xarray, costs more than drawing a figure). Each output has its own report caption.
+# One rule per figure, each depending only on the files it plots (a change to the VP table
+# redraws the VP figure, not the mean GRF curves). The three share one script, which draws the
+# figures named in params.figures.
 EXP_FIGURES = ("grf_vectors", "vp_by_condition", "grf_mean")
+_EXP_FIGURE_INPUTS = {
+    "grf_vectors": {
+        "stances": "results/exp/stances.csv",
+        "nc": per_subject("results/exp/preprocessed/{subject}.nc"),
+    },
+    "vp_by_condition": {"vp": "results/exp/vp_per_subject.csv"},
+    "grf_mean": {"nc": per_subject("results/exp/preprocessed/{subject}.nc")},
+}
+_EXP_FIGURE_PARAMS = {
+    # the representative trials of the GRF-vector figure and the fit-window settings it draws with
+    "grf_vectors": {
+        "example_conditions": ["V0", "C10"],
+        "analysis": {k: config["analysis"][k] for k in ("drop_fraction", "r2_instants")},
+    },
+    "vp_by_condition": {"conditions": config["analysis"]["stats_conditions"]},
+    "grf_mean": {"conditions": config["analysis"]["stats_conditions"]},
+}
 
+for _name in EXP_FIGURES:
 
-rule exp_figures:
-    input:
-        stances="results/exp/stances.csv",
-        vp="results/exp/vp_per_subject.csv",
-        nc=per_subject("results/exp/preprocessed/{subject}.nc"),
-    output:
-        **{
-            f"{_name}_png": report(
-                f"results/figures/exp_{_name}.png",
-                caption=f"../report/exp_{_name}.rst",
-                category="Experiment",
-                subcategory="Figures",
-            )
-            for _name in EXP_FIGURES
-        },
-        **{f"{_name}_pdf": f"results/figures/exp_{_name}.pdf" for _name in EXP_FIGURES},
-    log:
-        log_path("exp/figures"),
-    localrule: True
-    conda:
-        CONDA_ENV
-    params:
-        data_source=DATA_SOURCE,
-        # the representative trials of the GRF-vector figure
-        example_conditions=["V0", "C10"],
-        conditions=config["analysis"]["stats_conditions"],
-        analysis={k: config["analysis"][k] for k in ("drop_fraction", "r2_instants")},
-    script:
-        "../scripts/exp_figures.py"
+    rule:
+        name:
+            f"exp_fig_{_name}"
+        input:
+            **_EXP_FIGURE_INPUTS[_name],
+        output:
+            **{
+                f"{_name}_png": report(
+                    f"results/figures/exp_{_name}.png",
+                    caption=f"../report/exp_{_name}.rst",
+                    category="Experiment",
+                    subcategory="Figures",
+                ),
+                f"{_name}_pdf": f"results/figures/exp_{_name}.pdf",
+            },
+        log:
+            log_path(f"exp/fig_{_name}"),
+        localrule: True
+        conda:
+            CONDA_ENV
+        params:
+            **_EXP_FIGURE_PARAMS[_name],
+            data_source=DATA_SOURCE,
+            figures=[_name],
+        script:
+            "../scripts/exp_figures.py"
 
 
 register_targets(

@@ -139,36 +139,37 @@ rule sweep_combine:
         "../scripts/sim_sweep_combine.py"
 
 
-# One job draws every study figure, each from the files it plots (SIM_FIGURE_INPUTS): a job's
-# start-up, Python with matplotlib and xarray, costs more than drawing a figure. Each output has
-# its own report caption. Params: only the sections the figures read (steps per gait, claims).
-_STUDY_INPUTS = sorted({key for _fig in STUDY_FIGURES for key in SIM_FIGURE_INPUTS[_fig]})
+# One rule per figure (a report caption cannot contain a wildcard), each depending only on the
+# files it plots (SIM_FIGURE_INPUTS) and the config sections it reads: the step-down settings, and
+# the claims section for the claims figure.
+for _fig in STUDY_FIGURES:
 
-
-rule figures_studies:
-    input:
-        **{key: SIM_NETCDF[key] for key in _STUDY_INPUTS},
-    output:
-        **{
-            f"{_fig}_png": report(
-                f"results/figures/{_fig}.png",
-                caption=f"../report/{_fig}.rst",
-                category="Simulation",
-                subcategory="Figures",
-            )
-            for _fig in STUDY_FIGURES
-        },
-        **{f"{_fig}_pdf": f"results/figures/{_fig}.pdf" for _fig in STUDY_FIGURES},
-    log:
-        log_path("sim/figures_studies"),
-    localrule: True
-    conda:
-        CONDA_ENV
-    params:
-        sim={"stepdown": SIM["stepdown"], "claims": SIM["claims"]},
-        figures={_fig: list(SIM_FIGURE_INPUTS[_fig]) for _fig in STUDY_FIGURES},
-    script:
-        "../scripts/sim_study_figures.py"
+    rule:
+        name:
+            f"figure_{_fig}"
+        input:
+            **{key: SIM_NETCDF[key] for key in SIM_FIGURE_INPUTS[_fig]},
+        output:
+            **{
+                f"{_fig}_png": report(
+                    f"results/figures/{_fig}.png",
+                    caption=f"../report/{_fig}.rst",
+                    category="Simulation",
+                    subcategory="Figures",
+                ),
+                f"{_fig}_pdf": f"results/figures/{_fig}.pdf",
+            },
+        log:
+            log_path(f"sim/figure_{_fig}"),
+        localrule: True
+        conda:
+            CONDA_ENV
+        params:
+            sim={"stepdown": SIM["stepdown"]}
+            | ({"claims": SIM["claims"]} if "claims" in SIM_FIGURE_INPUTS[_fig] else {}),
+            figures={_fig: list(SIM_FIGURE_INPUTS[_fig])},
+        script:
+            "../scripts/sim_study_figures.py"
 
 
 register_targets(

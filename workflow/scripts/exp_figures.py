@@ -27,34 +27,39 @@ def save(fig, name: str) -> None:
 
 with script_logging(snakemake.log[0]):
     log = logging.getLogger("vprun")
-    conditions = list(snakemake.params.conditions)
+    figures = set(snakemake.params.figures)
 
-    stances = pd.read_csv(
-        snakemake.input.stances, dtype={"subject": str}, keep_default_na=False, na_values=[""]
-    )
-    nc_by_subject = {Path(p).stem: p for p in snakemake.input.nc}
-    examples = []
-    for cond in snakemake.params.example_conditions:
-        try:
-            row = representative_trial(stances, condition=cond, step=0)
-        except ValueError as exc:  # no usable trial of this condition: the panel says so
-            log.warning("exp_grf_vectors: %s", exc)
-            examples.append((cond, None, None, None))
-            continue
-        with xr.open_dataset(nc_by_subject[row["subject"]]) as ds:
-            ds = ds.load()
-        examples.append((cond, ds, int(row["trial"]), row))
-    settings = AnalysisSettings.from_config(snakemake.params.analysis)
-    save(plot_grf_vectors(examples, settings=settings), "grf_vectors")
+    if "grf_vectors" in figures:
+        stances = pd.read_csv(
+            snakemake.input.stances, dtype={"subject": str}, keep_default_na=False, na_values=[""]
+        )
+        nc_by_subject = {Path(p).stem: p for p in snakemake.input.nc}
+        examples = []
+        for cond in snakemake.params.example_conditions:
+            try:
+                row = representative_trial(stances, condition=cond, step=0)
+            except ValueError as exc:  # no usable trial of this condition: the panel says so
+                log.warning("exp_grf_vectors: %s", exc)
+                examples.append((cond, None, None, None))
+                continue
+            with xr.open_dataset(nc_by_subject[row["subject"]]) as ds:
+                ds = ds.load()
+            examples.append((cond, ds, int(row["trial"]), row))
+        settings = AnalysisSettings.from_config(snakemake.params.analysis)
+        save(plot_grf_vectors(examples, settings=settings), "grf_vectors")
 
-    vp = pd.read_csv(
-        snakemake.input.vp, dtype={"subject": str}, keep_default_na=False, na_values=[""]
-    )
-    save(plot_vp_by_condition(vp, conditions=conditions, step=0), "vp_by_condition")
+    if "vp_by_condition" in figures:
+        vp = pd.read_csv(
+            snakemake.input.vp, dtype={"subject": str}, keep_default_na=False, na_values=[""]
+        )
+        conditions = list(snakemake.params.conditions)
+        save(plot_vp_by_condition(vp, conditions=conditions, step=0), "vp_by_condition")
 
-    subjects = []
-    for path in snakemake.input.nc:
-        with xr.open_dataset(path) as ds:
-            subjects.append(ds[["trial_present", "norm_grf_x_bw", "norm_grf_z_bw"]].load())
-    curves, phase = mean_grf_curves(subjects, conditions=conditions, step=0)
-    save(plot_mean_grf(curves, phase, conditions=conditions), "grf_mean")
+    if "grf_mean" in figures:
+        subjects = []
+        for path in snakemake.input.nc:
+            with xr.open_dataset(path) as ds:
+                subjects.append(ds[["trial_present", "norm_grf_x_bw", "norm_grf_z_bw"]].load())
+        conditions = list(snakemake.params.conditions)
+        curves, phase = mean_grf_curves(subjects, conditions=conditions, step=0)
+        save(plot_mean_grf(curves, phase, conditions=conditions), "grf_mean")

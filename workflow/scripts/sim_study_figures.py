@@ -1,4 +1,4 @@
-"""The figures of the studies (params.figures: name -> the input keys it plots), PNG and PDF."""
+"""The figures of the studies named in params.figures (name -> the input keys it plots), PNG and PDF."""
 
 import pandas as pd
 import xarray as xr
@@ -19,7 +19,7 @@ with script_logging(snakemake.log[0]):
                 data[key] = ds.load()
     sim = snakemake.params.sim
     stepdown = StepdownSettings.from_config(sim["stepdown"])
-    claims = ClaimsSettings.from_config(sim["claims"])
+    claims = ClaimsSettings.from_config(sim["claims"]) if "claims" in sim else None
     for name, keys in snakemake.params.figures.items():
         fig = make_figure(
             name,
