@@ -486,3 +486,20 @@ def test_reader_exceptions_are_only_trial_file_errors(trials, tmp_path, monkeypa
         TrialFileError, match=r"V0\.c3d: cannot use C3D file: IndexError: list index out of range"
     ):
         read_trial(path)
+
+
+def test_split_modules_keep_every_public_name_importable_from_c3d():
+    """The reader is split into c3d_file/c3d_loads/c3d_write; ``from vprun.io.c3d import X`` still works."""
+    import vprun.io.c3d as front
+    from vprun.io import c3d_file, c3d_loads, c3d_write
+
+    homes = {}
+    for mod in (c3d_file, c3d_loads, c3d_write):
+        for name in mod.__all__:
+            assert name not in homes, f"{name} is defined in two modules"
+            homes[name] = mod
+            assert name in front.__all__, f"{mod.__name__}.{name} is not re-exported by vprun.io.c3d"
+            assert getattr(front, name) is getattr(mod, name)
+    assert {"read_trial", "MARKER_LABELS"} <= set(front.__all__) - set(homes)
+    for name in front.__all__:
+        assert hasattr(front, name), name
