@@ -498,7 +498,9 @@ def test_split_modules_keep_every_public_name_importable_from_c3d():
         for name in mod.__all__:
             assert name not in homes, f"{name} is defined in two modules"
             homes[name] = mod
-            assert name in front.__all__, f"{mod.__name__}.{name} is not re-exported by vprun.io.c3d"
+            assert name in front.__all__, (
+                f"{mod.__name__}.{name} is not re-exported by vprun.io.c3d"
+            )
             assert getattr(front, name) is getattr(mod, name)
     assert {"read_trial", "MARKER_LABELS"} <= set(front.__all__) - set(homes)
     for name in front.__all__:

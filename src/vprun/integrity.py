@@ -7,6 +7,11 @@ hash differs from that production hash (a hand-edited result) and names the file
 :func:`verify_results` checks a results folder afterwards (``python -m vprun verify``), and
 :func:`stale_files` finds files that the manifest does not list, left by another configuration
 (``python -m vprun clean-stale``). Importable from :mod:`vprun.provenance` too.
+
+Why this size (about 410 lines): one job, the manifest of a results folder. Writing it,
+verifying against it and finding the files it does not list share its format, its exclusions
+(:data:`MANIFEST_EXCLUDE`) and the production records; :func:`integrity_command` is their
+command-line front (about 45 lines).
 """
 
 from __future__ import annotations

@@ -17,6 +17,11 @@ The comparison variables (:data:`CURVE_VARIABLES`) are defined the same way on b
 Experiment aggregation (the paper's footnote to figure 11): per subject the mean (or median)
 over that subject's trials of a condition, then mean, standard deviation (ddof 1) and standard
 error (s.d. / sqrt(N), N = subjects with data) across subjects.
+
+Why this size (about 420 lines): one job, the same comparison variables on both sides. The
+definitions above and :data:`CURVE_VARIABLES` are the contract between the experiment half
+(:func:`experiment_trial_curves`, :func:`subject_curves`, :func:`across_subjects`) and the model
+half (:func:`model_curves`); split apart, the two halves could drift from one definition.
 """
 
 from __future__ import annotations

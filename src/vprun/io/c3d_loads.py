@@ -8,6 +8,10 @@ or by ezc3d (the reference path), and the sign that makes the stance load a
 ground reaction on the subject is decided (:func:`_decide_sign`).
 :func:`_select_plates` picks the plates of step -1 and step 0. Every public
 name here is also importable from :mod:`vprun.io.c3d`.
+
+Why this size (about 410 lines): one job, from the channels of a file to the
+signed loads of its plates; :func:`plate_loads` and :func:`_channel_units`
+check every parameter a lab export can get wrong, each with its own message.
 """
 
 from __future__ import annotations

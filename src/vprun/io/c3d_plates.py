@@ -35,6 +35,10 @@ during which the plates are unloaded; an application *may* subtract each
 plate channel's mean over those frames. ezc3d does not. Here it is the
 explicit option ``baseline=True`` of :func:`extract_platforms` (off by
 default); see :func:`zero_frames` for how the range is read.
+
+Why this size (about 440 lines): one job, ezc3d's force-platform semantics on whole arrays;
+the docstring above (about 40 lines) is the reference for the four plate TYPEs, and the
+parameter checks of :func:`platform_parameters` name each malformed parameter.
 """
 
 from __future__ import annotations

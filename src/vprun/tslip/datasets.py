@@ -5,6 +5,11 @@ combined along ``dz_m`` into ``results/sim/stepdown.nc``). Every variable has ``
 ``long_name``; parameters are in ``attrs``. The settings helpers live in
 :mod:`vprun.tslip.configure`, the tables in :mod:`vprun.tslip.tables` (both re-exported here);
 the studies over the controller (k_vp scan, sweep, maps) in :mod:`vprun.studies`.
+
+Why this size (about 430 lines): one job, the layout of the two simulation NetCDF files. The
+packers give every variable its units and long name, and :func:`unpack_base_gait` and
+:func:`combine_stepdown` must change with them, so they stay together; some 50 lines are the
+imports and re-exports that keep the settings helpers and tables importable from here.
 """
 
 from __future__ import annotations
