@@ -28,7 +28,7 @@ re-exported here, so ``from vprun.io.c3d import X`` works for all of them:
 This module keeps :func:`read_trial` and its helpers (rates, marker labels,
 gaps, the dataset assembly).
 
-Why this size (about 510 lines): it does one job, turning an opened file into
+Why this size (about 520 lines): it does one job, turning an opened file into
 the trial dataset, and about half of it is the interface of that job: the
 docstring of :func:`read_trial` is the reference for every variable,
 coordinate and attribute of the dataset (docs/data-contract.md points to it),

@@ -36,7 +36,7 @@ plate channel's mean over those frames. ezc3d does not. Here it is the
 explicit option ``baseline=True`` of :func:`extract_platforms` (off by
 default); see :func:`zero_frames` for how the range is read.
 
-Why this size (about 440 lines): one job, ezc3d's force-platform semantics on whole arrays;
+Why this size (about 430 lines): one job, ezc3d's force-platform semantics on whole arrays;
 the docstring above (about 40 lines) is the reference for the four plate TYPEs, and the
 parameter checks of :func:`platform_parameters` name each malformed parameter.
 """
