@@ -25,16 +25,20 @@ re-exported here, so ``from vprun.io.c3d import X`` works for all of them:
   :func:`plate_channels`;
 - :mod:`vprun.io.c3d_report`: the per-file report of ``vprun c3d``.
 
-This module keeps :func:`read_trial` and its helpers (rates, marker labels,
-gaps, the dataset assembly).
+This module keeps :func:`read_trial` and its helpers. :func:`_read_trial`
+runs the steps in order, one helper each: the landmark sources among the
+file's labels, the point units, the rates, the landmark markers and their
+gaps, the two plates (:func:`plate_loads` and the selection), the condition,
+and the dataset (its variables, coordinates and attributes).
 
-Why this size (about 520 lines): it does one job, turning an opened file into
+Why this size (about 700 lines): it does one job, turning an opened file into
 the trial dataset, and about half of it is the interface of that job: the
 docstring of :func:`read_trial` is the reference for every variable,
 coordinate and attribute of the dataset (docs/data-contract.md points to it),
-and the dataset assembly in :func:`_read_trial` states each variable's units
-and long name. The file checks, the plate loads and the writer, which are
-separate jobs, live in their own modules.
+and the dataset helpers (:func:`_marker_variables`, :func:`_plate_variables`,
+:func:`_trial_coords`) state each variable's units and long name. The file
+checks, the plate loads and the writer, which are separate jobs, live in
+their own modules.
 """
 
 from __future__ import annotations
@@ -306,17 +310,102 @@ def _read_trial(
     plate_extraction: str = "vprun",
     plate_baseline: bool = False,
 ) -> xr.Dataset:
+    """Read the trial at ``p`` (arguments checked by :func:`read_trial`) into the contract dataset.
+
+    ``opened`` is ``(c, checks)`` of :func:`open_c3d` when the caller has
+    already opened the file (the ``vprun c3d`` report). The steps run in this
+    order, so a file with several problems is refused for the first of them.
+    """
     c, checks = (
         open_c3d(p, ezc3d_platforms=plate_extraction == "ezc3d") if opened is None else opened
     )
-    notes = []
+    notes: list[str] = []
+    pts_all, found = _landmark_sources(c, checks, p, lab, notes)
+    marker_units, to_m = _marker_units(c, p)
+    n_frames = pts_all.shape[2]
+    n_analog = int(np.asarray(c["data"]["analogs"]).shape[2])
+    point_rate, analog_rate = _rates(
+        c, p, n_frames, n_analog, checks.get("header_rate", float("nan"))
+    )
+    markers, residual = _landmark_markers(c, pts_all, found, lab, to_m)
+    _check_gaps(markers, residual, max_gap_frames, p)
+    chosen, selection = _trial_plates(
+        c,
+        p,
+        lab=lab,
+        grf_sign=grf_sign,
+        sign_min_load_n=sign_min_load_n,
+        cop_min_load_n=cop_min_load_n,
+        plate_extraction=plate_extraction,
+        plate_baseline=plate_baseline,
+        n_analog=n_analog,
+        notes=notes,
+    )
+    condition_in_file, condition = _condition(c, lab)
+    f_units = sorted({pl.force_units for pl in chosen})
+    m_units = sorted({pl.moment_units for pl in chosen})
+    ds = xr.Dataset(
+        data_vars={
+            **_marker_variables(markers, residual, marker_units),
+            **_plate_variables(chosen),
+        },
+        coords=_trial_coords(n_frames, point_rate, n_analog, analog_rate),
+        attrs={
+            "point_rate_hz": point_rate,
+            "analog_rate_hz": analog_rate,
+            "condition": condition,
+            "condition_in_file": condition_in_file,
+            "source_file": str(p),
+            "software": file_software(c),
+            "lab_profile": lab.name,
+            "marker_units": marker_units,
+            "force_units": f_units[0] if len(f_units) == 1 else ",".join(f_units),
+            "moment_units": m_units[0] if len(m_units) == 1 else ",".join(m_units),
+            "grf_sign_mode": grf_sign,
+            "plate_selection": selection,
+            "reader_notes": "; ".join(notes),
+        },
+    )
+    return ds
 
-    # --- markers
+
+def _landmark_sources(c, checks: dict, p: Path, lab, notes: list[str]) -> tuple[np.ndarray, dict]:
+    """The stored points and, per contract landmark, the indices of the file's markers that make it.
+
+    Parameters
+    ----------
+    c : ezc3d.c3d
+        The opened file.
+    checks : dict
+        The structural checks of :func:`open_c3d` (``header_frames``,
+        ``point_frames``: the frame counts the file declares, or None).
+    p : Path
+        The file, for the messages.
+    lab : LabProfile
+        Maps the file's labels to the contract landmarks.
+    notes : list of str
+        Reader notes; labels beyond the point count and declared frame counts
+        that differ from the stored ones are appended.
+
+    Returns
+    -------
+    pts_all : ndarray, shape (4, n_points, n_frames)
+        ``c["data"]["points"]`` as float: the file's units and axes, not yet
+        the contract's.
+    found : dict
+        Landmark name -> indices into the file's points (several for a
+        landmark that is their mean).
+
+    Raises
+    ------
+    TrialFileError
+        No point frames, or landmarks the profile cannot find in the labels.
+    """
     pts_all = np.asarray(c["data"]["points"], dtype=float)
     n_points, n_frames = pts_all.shape[1], pts_all.shape[2]
     if n_frames == 0:
         raise TrialFileError(f"{p}: no point frames")
-    labels, label_note = _marker_labels(c, p, n_points)
+    labels, label_note = _marker_labels(c, p, n_points)  # the module global (tests patch it)
     if label_note:
         notes.append(label_note)
     for key in ("header_frames", "point_frames"):
@@ -337,6 +426,17 @@ def _read_trial(
             + (f" looks for {wanted}" if wanted else "")
             + f"; file has: {', '.join(s for s in labels if s)}"
         )
+    return pts_all, found
+
+
+def _marker_units(c, p: Path) -> tuple[str, float]:
+    """``POINT:UNITS`` as stored (first entry) and its length in m (e.g. ``"mm"``, 0.001).
+
+    Raises
+    ------
+    TrialFileError
+        A length unit that is not in :data:`LENGTH_UNITS_TO_M`.
+    """
     units = [str(u).strip() for u in _param(c, "POINT", "UNITS", p)]
     marker_units = units[0] if units else ""
     if _unit_key(marker_units) not in LENGTH_UNITS_TO_M:
@@ -344,13 +444,40 @@ def _read_trial(
             f"{p}: POINT:UNITS {marker_units!r} not supported "
             f"(allowed: {', '.join(sorted(LENGTH_UNITS_TO_M))})"
         )
-    to_m = LENGTH_UNITS_TO_M[_unit_key(marker_units)]
-    n_analog = int(np.asarray(c["data"]["analogs"]).shape[2])
-    point_rate, analog_rate = _rates(
-        c, p, n_frames, n_analog, checks.get("header_rate", float("nan"))
-    )
+    return marker_units, LENGTH_UNITS_TO_M[_unit_key(marker_units)]
+
+
+def _landmark_markers(
+    c, pts_all: np.ndarray, found: dict, lab, to_m: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """The contract landmarks in m, in the contract frame, with NaN in the gaps.
+
+    Parameters
+    ----------
+    c : ezc3d.c3d
+        The opened file (for the point residuals).
+    pts_all : ndarray, shape (4, n_points, n_frames)
+        The stored points, file units and lab axes.
+    found : dict
+        Landmark name -> indices into the points (:func:`_landmark_sources`).
+    lab : LabProfile
+        Its ``rotation()`` (3 x 3) turns the file's axes into the contract frame.
+    to_m : float
+        Length of the file's point unit in m.
+
+    Returns
+    -------
+    markers : ndarray, shape (n_landmarks, 3, n_frames)
+        Positions in m, contract frame, in :data:`LANDMARK_LABELS` order; a
+        landmark that is the mean of several markers is NaN where any of them
+        is missing or has a negative residual.
+    residual : ndarray, shape (n_landmarks, n_frames)
+        The residual as stored (point units; the mean of the sources, -1 where
+        any of them is a gap).
+    """
     res_all = np.asarray(c["data"]["meta_points"]["residuals"], dtype=float)[0]
     rot = lab.rotation()
+    n_frames = pts_all.shape[2]
     markers = np.empty((len(LANDMARK_LABELS), 3, n_frames))
     residual = np.empty((len(LANDMARK_LABELS), n_frames))
     for k, mark in enumerate(LANDMARK_LABELS):
@@ -363,15 +490,67 @@ def _read_trial(
         residual[k] = np.where(bad.any(axis=0), -1.0, res.mean(axis=0)) if len(idx) > 1 else res[0]
     gap = np.isnan(markers).any(axis=1) | (residual < 0)
     markers[np.broadcast_to(gap[:, None, :], markers.shape)] = np.nan
-    if max_gap_frames is not None:
-        for k, name in enumerate(LANDMARK_LABELS):
-            longest = _gap_runs(~gap[k])
-            if longest > max_gap_frames:
-                raise TrialFileError(
-                    f"{p}: marker {name} has a gap of {longest} frames (max_gap_frames = {max_gap_frames})"
-                )
+    return markers, residual
 
-    # --- plates
+
+def _check_gaps(
+    markers: np.ndarray, residual: np.ndarray, max_gap_frames: int | None, p: Path
+) -> None:
+    """Refuse the file if a landmark has a gap longer than ``max_gap_frames`` point frames.
+
+    A gap is a frame where ``markers`` (m, contract frame) is NaN or
+    ``residual`` is negative; nothing is checked when ``max_gap_frames`` is None.
+
+    Raises
+    ------
+    TrialFileError
+        Names the first landmark (contract order) with a longer gap.
+    """
+    if max_gap_frames is None:
+        return
+    gap = np.isnan(markers).any(axis=1) | (residual < 0)
+    for k, name in enumerate(LANDMARK_LABELS):
+        longest = _gap_runs(~gap[k])
+        if longest > max_gap_frames:
+            raise TrialFileError(
+                f"{p}: marker {name} has a gap of {longest} frames (max_gap_frames = {max_gap_frames})"
+            )
+
+
+def _trial_plates(
+    c,
+    p: Path,
+    *,
+    lab,
+    grf_sign: str,
+    sign_min_load_n: float,
+    cop_min_load_n: float,
+    plate_extraction: str,
+    plate_baseline: bool,
+    n_analog: int,
+    notes: list[str],
+) -> tuple[list[PlateLoad], str]:
+    """The two plates of steps -1 and 0: loads (:func:`plate_loads`), selection and checks.
+
+    Parameters as for :func:`read_trial` (loads in N, N·m and m, contract
+    frame); ``n_analog`` is the file's analog sample count, which every chosen
+    plate must have. Notes on corners that are level only within tolerance,
+    on the choice among more than two plates and on units taken from the
+    profile are appended to ``notes``.
+
+    Returns
+    -------
+    chosen : list of PlateLoad
+        The plates of steps -1 and 0, in that order.
+    selection : str
+        How they were chosen (the ``plate_selection`` attribute).
+
+    Raises
+    ------
+    TrialFileError
+        Bad plates, fewer than two, corners less level than
+        ``lab.plate_level_tolerance_m`` (m), or another sample count.
+    """
     loads = plate_loads(
         c,
         p,
@@ -413,108 +592,112 @@ def _read_trial(
         notes.append(
             f"plate channel units taken from lab profile {lab.name!r} (ANALOG:UNITS do not name them)"
         )
+    return chosen, selection
 
+
+def _condition(c, lab) -> tuple[str, str]:
+    """``TRIAL_INFO:CONDITION`` as stored (``""`` if absent) and its contract name via ``lab``."""
     condition_raw = c["parameters"].get("TRIAL_INFO", {}).get("CONDITION", {}).get("value", [""])
     condition_in_file = str(condition_raw[0]).strip() if len(condition_raw) else ""
     condition = lab.contract_condition(condition_in_file) if condition_in_file else ""
-    f_units = sorted({pl.force_units for pl in chosen})
-    m_units = sorted({pl.moment_units for pl in chosen})
+    return condition_in_file, condition
 
-    ds = xr.Dataset(
-        data_vars={
-            "markers": (
-                ("marker", "axis", "time"),
-                markers,
-                {"units": "m", "long_name": "marker position, lab frame (NaN = gap)"},
-            ),
-            "marker_residual": (
-                ("marker", "time"),
-                residual,
-                {"units": marker_units, "long_name": "marker residual as stored (negative = gap)"},
-            ),
-            "grf": (
-                ("plate", "axis", "analog_time"),
-                np.stack([pl.grf for pl in chosen]),
-                {"units": "N", "long_name": "ground reaction force on the subject, lab frame"},
-            ),
-            "cop": (
-                ("plate", "axis", "analog_time"),
-                np.stack([pl.cop for pl in chosen]),
-                {
-                    "units": "m",
-                    "long_name": "centre of pressure, lab frame (z = plate surface; NaN = no load)",
-                },
-            ),
-            "free_moment": (
-                ("plate", "axis", "analog_time"),
-                np.stack([pl.free_moment for pl in chosen]),
-                {
-                    "units": "N m",
-                    "long_name": "free moment of the load on the plate (ezc3d Tz), lab "
-                    "frame; the free moment on the subject is its negative (NaN = no load)",
-                },
-            ),
-            "plate_surface_z": (
-                ("plate",),
-                np.asarray([pl.surface_z_m for pl in chosen]),
-                {"units": "m", "long_name": "height of the plate surface (mean of CORNERS)"},
-            ),
-            "grf_sign": (
-                ("plate",),
-                np.asarray([pl.grf_sign for pl in chosen], dtype=np.int8),
-                {
-                    "units": "1",
-                    "long_name": "sign applied to ezc3d's force to get the GRF on the subject "
-                    "(+1 reaction stored, -1 action stored, 0 undecided: no load)",
-                    "flag_values": np.array([-1, 0, 1], dtype=np.int8),
-                    "flag_meanings": "action undecided reaction",
-                },
-            ),
-            "grf_sign_reason": (
-                ("plate",),
-                np.asarray([pl.sign_reason for pl in chosen], dtype=object),
-                {"long_name": "how the GRF sign was decided, or why it could not be"},
-            ),
-            "plate_corners": (
-                ("plate", "axis", "corner"),
-                np.stack([pl.corners for pl in chosen]),
-                {"units": "m", "long_name": "plate corners (CORNERS), lab frame"},
-            ),
-            "plate_index": (
-                ("plate",),
-                np.asarray([pl.index for pl in chosen], dtype=np.int16),
-                {"units": "1", "long_name": "1-based force plate number in the C3D file"},
-            ),
-        },
-        coords={
-            "marker": list(LANDMARK_LABELS),
-            "axis": ["x", "y", "z"],
-            "time": (
-                "time",
-                np.arange(n_frames) / point_rate,
-                {"units": "s", "long_name": "point frame time"},
-            ),
-            "analog_time": (
-                "analog_time",
-                np.arange(n_analog) / analog_rate,
-                {"units": "s", "long_name": "analog sample time"},
-            ),
-            "plate": [1, 2],
-        },
-        attrs={
-            "point_rate_hz": point_rate,
-            "analog_rate_hz": analog_rate,
-            "condition": condition,
-            "condition_in_file": condition_in_file,
-            "source_file": str(p),
-            "software": file_software(c),
-            "lab_profile": lab.name,
-            "marker_units": marker_units,
-            "force_units": f_units[0] if len(f_units) == 1 else ",".join(f_units),
-            "moment_units": m_units[0] if len(m_units) == 1 else ",".join(m_units),
-            "grf_sign_mode": grf_sign,
-            "plate_selection": selection,
-            "reader_notes": "; ".join(notes),
-        },
-    )
-    return ds
+
+def _marker_variables(markers: np.ndarray, residual: np.ndarray, marker_units: str) -> dict:
+    """The ``markers`` (m, contract frame) and ``marker_residual`` (point units) variables."""
+    return {
+        "markers": (
+            ("marker", "axis", "time"),
+            markers,
+            {"units": "m", "long_name": "marker position, lab frame (NaN = gap)"},
+        ),
+        "marker_residual": (
+            ("marker", "time"),
+            residual,
+            {"units": marker_units, "long_name": "marker residual as stored (negative = gap)"},
+        ),
+    }
+
+
+def _plate_variables(chosen: list[PlateLoad]) -> dict:
+    """The per-plate variables of the dataset, plate axis in the order of ``chosen``.
+
+    ``grf`` (N, on the subject), ``cop`` (m), ``free_moment`` (N·m, on the
+    plate) and ``plate_corners`` (m) are in the contract frame;
+    ``plate_surface_z`` (m), ``grf_sign``, ``grf_sign_reason`` and
+    ``plate_index`` are one value per plate (see :func:`read_trial`).
+    """
+    return {
+        "grf": (
+            ("plate", "axis", "analog_time"),
+            np.stack([pl.grf for pl in chosen]),
+            {"units": "N", "long_name": "ground reaction force on the subject, lab frame"},
+        ),
+        "cop": (
+            ("plate", "axis", "analog_time"),
+            np.stack([pl.cop for pl in chosen]),
+            {
+                "units": "m",
+                "long_name": "centre of pressure, lab frame (z = plate surface; NaN = no load)",
+            },
+        ),
+        "free_moment": (
+            ("plate", "axis", "analog_time"),
+            np.stack([pl.free_moment for pl in chosen]),
+            {
+                "units": "N m",
+                "long_name": "free moment of the load on the plate (ezc3d Tz), lab "
+                "frame; the free moment on the subject is its negative (NaN = no load)",
+            },
+        ),
+        "plate_surface_z": (
+            ("plate",),
+            np.asarray([pl.surface_z_m for pl in chosen]),
+            {"units": "m", "long_name": "height of the plate surface (mean of CORNERS)"},
+        ),
+        "grf_sign": (
+            ("plate",),
+            np.asarray([pl.grf_sign for pl in chosen], dtype=np.int8),
+            {
+                "units": "1",
+                "long_name": "sign applied to ezc3d's force to get the GRF on the subject "
+                "(+1 reaction stored, -1 action stored, 0 undecided: no load)",
+                "flag_values": np.array([-1, 0, 1], dtype=np.int8),
+                "flag_meanings": "action undecided reaction",
+            },
+        ),
+        "grf_sign_reason": (
+            ("plate",),
+            np.asarray([pl.sign_reason for pl in chosen], dtype=object),
+            {"long_name": "how the GRF sign was decided, or why it could not be"},
+        ),
+        "plate_corners": (
+            ("plate", "axis", "corner"),
+            np.stack([pl.corners for pl in chosen]),
+            {"units": "m", "long_name": "plate corners (CORNERS), lab frame"},
+        ),
+        "plate_index": (
+            ("plate",),
+            np.asarray([pl.index for pl in chosen], dtype=np.int16),
+            {"units": "1", "long_name": "1-based force plate number in the C3D file"},
+        ),
+    }
+
+
+def _trial_coords(n_frames: int, point_rate: float, n_analog: int, analog_rate: float) -> dict:
+    """Coordinates: ``marker``, ``axis``, ``time`` (s, i / POINT:RATE in Hz), ``analog_time`` (s), ``plate``."""
+    return {
+        "marker": list(LANDMARK_LABELS),
+        "axis": ["x", "y", "z"],
+        "time": (
+            "time",
+            np.arange(n_frames) / point_rate,
+            {"units": "s", "long_name": "point frame time"},
+        ),
+        "analog_time": (
+            "analog_time",
+            np.arange(n_analog) / analog_rate,
+            {"units": "s", "long_name": "analog sample time"},
+        ),
+        "plate": [1, 2],
+    }
