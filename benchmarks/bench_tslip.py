@@ -49,14 +49,14 @@ import numpy as np
 import yaml
 
 from vprun.settings import ControllerScheduleSettings, ModelSettings, StepdownSettings
-from vprun.tslip.datasets import (
+from vprun.tslip.engine import SolverSettings, integrate_stance
+from vprun.tslip.packing import (
     drop_controller,
     fall_limits,
     pack_stepdown,
     solve_model_base_gait,
     solver_settings,
 )
-from vprun.tslip.engine import SolverSettings, integrate_stance
 from vprun.tslip.stepdown import simulate_stepdown
 
 ROOT = Path(__file__).resolve().parents[1]

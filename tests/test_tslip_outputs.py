@@ -13,7 +13,8 @@ from conftest import ROOT
 from vprun.outputs import write_netcdf
 from vprun.provenance import netcdf_provenance
 from vprun.settings import ControllerScheduleSettings, ModelSettings, StepdownSettings
-from vprun.tslip.datasets import (
+from vprun.tslip.figures import FIGURES, make_figure
+from vprun.tslip.packing import (
     PER_STEP_COLUMNS,
     combine_stepdown,
     drop_controller,
@@ -25,7 +26,6 @@ from vprun.tslip.datasets import (
     table2,
     unpack_base_gait,
 )
-from vprun.tslip.figures import FIGURES, make_figure
 from vprun.tslip.stepdown import simulate_stepdown
 
 SIM = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["simulation"]

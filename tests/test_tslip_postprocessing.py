@@ -7,9 +7,9 @@ import math
 import numpy as np
 import pytest
 
-from vprun.tslip.datasets import apex_deviations
 from vprun.tslip.gait import step, trunk_excursion
 from vprun.tslip.model import TSLIPParams, stance_outputs
+from vprun.tslip.packing import apex_deviations
 from vprun.tslip.quantities import (
     STEP_VARIABLES,
     gait_quantities,

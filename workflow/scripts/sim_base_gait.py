@@ -4,7 +4,7 @@ from vprun.logs import script_logging
 from vprun.outputs import write_netcdf
 from vprun.provenance import netcdf_provenance
 from vprun.settings import ModelSettings
-from vprun.tslip.datasets import pack_base_gait, solve_model_base_gait
+from vprun.tslip.packing import pack_base_gait, solve_model_base_gait
 
 with script_logging(snakemake.log[0]) as log:
     sim = snakemake.params.sim

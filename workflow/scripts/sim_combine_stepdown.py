@@ -5,7 +5,7 @@ import xarray as xr
 from vprun.logs import script_logging
 from vprun.outputs import write_netcdf
 from vprun.provenance import netcdf_provenance
-from vprun.tslip.datasets import combine_stepdown
+from vprun.tslip.packing import combine_stepdown
 
 with script_logging(snakemake.log[0]):
     parts = []

@@ -8,7 +8,7 @@ from vprun.provenance import netcdf_provenance
 from vprun.settings import ControllerScheduleSettings, FloquetSettings, ModelSettings
 from vprun.studies.floquet import floquet_analysis
 from vprun.tslip.configure import drop_controller, fall_limits, solver_settings
-from vprun.tslip.datasets import unpack_base_gait
+from vprun.tslip.packing import unpack_base_gait
 
 with script_logging(snakemake.log[0]) as log:
     sim = snakemake.params.sim

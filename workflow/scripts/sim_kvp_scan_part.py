@@ -14,7 +14,7 @@ from vprun.settings import (
 )
 from vprun.studies.controller import evaluate_settings, scan_settings
 from vprun.studies.scan import pack_scan_part
-from vprun.tslip.datasets import unpack_base_gait
+from vprun.tslip.packing import unpack_base_gait
 
 with script_logging(snakemake.log[0]) as log:
     sim = snakemake.params.sim

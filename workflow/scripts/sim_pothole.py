@@ -12,7 +12,7 @@ from vprun.settings import (
     TerrainSettings,
 )
 from vprun.tslip.configure import drop_controller, fall_limits, solver_settings
-from vprun.tslip.datasets import pack_stepdown, unpack_base_gait
+from vprun.tslip.packing import pack_stepdown, unpack_base_gait
 from vprun.tslip.stepdown import simulate_stepdown
 
 with script_logging(snakemake.log[0]) as log:

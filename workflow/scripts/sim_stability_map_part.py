@@ -12,7 +12,7 @@ from vprun.settings import (
     StepdownSettings,
 )
 from vprun.studies.maps import run_map_part
-from vprun.tslip.datasets import unpack_base_gait
+from vprun.tslip.packing import unpack_base_gait
 
 with script_logging(snakemake.log[0]) as log:
     sim = snakemake.params.sim

@@ -11,7 +11,7 @@ from vprun.settings import (
     StepdownSettings,
     TerrainSettings,
 )
-from vprun.tslip.datasets import (
+from vprun.tslip.packing import (
     drop_controller,
     fall_limits,
     pack_stepdown,

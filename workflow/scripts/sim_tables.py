@@ -4,7 +4,7 @@ import xarray as xr
 
 from vprun.logs import script_logging
 from vprun.outputs import write_csv, write_text
-from vprun.tslip.datasets import (
+from vprun.tslip.packing import (
     stepdown_per_step_table,
     stepdown_recovery_table,
     table2,

@@ -30,7 +30,7 @@ from vprun.studies.controller import (
     setting_name,
 )
 from vprun.tslip.control import SPEED_REFERENCES
-from vprun.tslip.datasets import recovery_variables
+from vprun.tslip.packing import recovery_variables
 
 __all__ = [
     "pack_scan_part",

@@ -13,8 +13,8 @@ from vprun.settings import ModelSettings, StepdownSettings
 from vprun.studies.controller import run_gait
 from vprun.studies.sweep import STRING_KEYS, SWEEP_KEYS, SweepSettings, sweep_points
 from vprun.tslip.configure import solve_model_base_gait
-from vprun.tslip.datasets import STATUS_LONG_NAME
 from vprun.tslip.gait import BaseGait
+from vprun.tslip.packing import STATUS_LONG_NAME
 from vprun.tslip.quantities import step_quantities
 from vprun.tslip.recovery import recovery_measure
 

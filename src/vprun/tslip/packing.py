@@ -1,4 +1,7 @@
-"""Simulated gaits packed into labelled NetCDF datasets (``xarray.Dataset``).
+"""Simulated gaits packed into labelled ``xarray.Dataset`` objects for the NetCDF files.
+
+(This module was ``vprun.tslip.datasets``; "dataset" now means only the data folder of the
+contract, docs/glossary.md.)
 
 The base gait (``results/sim/base_gait.nc``) and the perturbed gaits (one per terrain step,
 combined along ``dz_m`` into ``results/sim/stepdown.nc``). Every variable has ``units`` and
@@ -403,9 +406,9 @@ def recovery_variables(measure, dims: tuple[str, ...] = ()) -> dict[str, Any]:
     }
 
 
-def combine_stepdown(datasets: Sequence[xr.Dataset]) -> xr.Dataset:
-    """Stack per-drop datasets along a ``dz_m`` dimension (sorted, closest to 0 first)."""
-    parts = sorted(datasets, key=lambda d: -float(d["dz_m"]))
+def combine_stepdown(per_drop: Sequence[xr.Dataset]) -> xr.Dataset:
+    """Stack the per-drop results along a ``dz_m`` dimension (sorted, closest to 0 first)."""
+    parts = sorted(per_drop, key=lambda d: -float(d["dz_m"]))
     # strings as objects, so that concatenation never truncates them to the first part's width
     parts = [
         d.assign({v: d[v].astype(object) for v in d.data_vars if d[v].dtype.kind in "US"})
