@@ -294,6 +294,21 @@ def list_article_files(
 # 10.6084/m9.figshare.14763051.v1, 10.25405/data.ncl.12345678.v2 (institutional portals).
 
 
+def list_article_files_with(article_id: int, settings: FigshareSettings) -> list[RemoteFile]:
+    """:func:`list_article_files` with the URLs, paging, retries and bounds of ``settings``."""
+    return list_article_files(
+        article_id,
+        api_url=settings.api_url,
+        download_url=settings.download_url,
+        page_size=settings.page_size,
+        retries=settings.retries,
+        backoff_s=settings.backoff_s,
+        timeout_s=settings.timeout_s,
+        max_listing_bytes=settings.max_listing_bytes,
+        deadline_s=settings.deadline_s,
+    )
+
+
 def list_doi_files(doi: str, settings: FigshareSettings) -> list[RemoteFile]:
     """List the files of the published article a figshare DOI names.
 
@@ -331,17 +346,7 @@ def list_doi_files(doi: str, settings: FigshareSettings) -> list[RemoteFile]:
             "check data.figshare.doi"
         )
     if version is None:
-        return list_article_files(
-            article_id,
-            api_url=settings.api_url,
-            download_url=settings.download_url,
-            page_size=settings.page_size,
-            retries=settings.retries,
-            backoff_s=settings.backoff_s,
-            timeout_s=settings.timeout_s,
-            max_listing_bytes=settings.max_listing_bytes,
-            deadline_s=settings.deadline_s,
-        )
+        return list_article_files_with(article_id, settings)
     records = _records(record.get("files"), url=f"{url} (field 'files')")
     files = [
         _file_from_record(

@@ -17,7 +17,7 @@ from vprun.io.figshare.api import (
     _check_unique,
     _file_from_record,
     _records,
-    list_article_files,
+    list_article_files_with,
     list_doi_files,
 )
 from vprun.io.figshare.common import (
@@ -213,17 +213,7 @@ def write_registry(
 def remote_files(settings: FigshareSettings) -> list[RemoteFile]:
     """The files to download: the article's listing, the DOI's, or the private-link registry."""
     if settings.article_id is not None:
-        return list_article_files(
-            settings.article_id,
-            api_url=settings.api_url,
-            download_url=settings.download_url,
-            page_size=settings.page_size,
-            retries=settings.retries,
-            backoff_s=settings.backoff_s,
-            timeout_s=settings.timeout_s,
-            max_listing_bytes=settings.max_listing_bytes,
-            deadline_s=settings.deadline_s,
-        )
+        return list_article_files_with(settings.article_id, settings)
     if settings.doi:
         return list_doi_files(settings.doi, settings)
     if settings.private_link:
