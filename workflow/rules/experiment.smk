@@ -38,7 +38,9 @@ rule exp_preprocess:
     priority: 10
     conda:
         CONDA_ENV
-    threads: max(1, min(workflow.cores, len(SUBJECTS))) if _PREPROCESS_BATCHED else 1
+    # one worker per subject, at most 4; Snakemake lowers it to --cores (not read here: commands
+    # such as --summary run without --cores)
+    threads: max(1, min(4, len(SUBJECTS))) if _PREPROCESS_BATCHED else 1
     params:
         # the subjects of the job, in the order of its outputs (empty: the {subject} wildcard)
         subjects=SUBJECTS if _PREPROCESS_BATCHED else [],
