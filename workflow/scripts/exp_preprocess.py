@@ -21,10 +21,21 @@ from vprun.outputs import data_source, write_csv, write_netcdf
 from vprun.provenance import netcdf_provenance
 from vprun.settings import LabSettings
 
+
+def _paths(value) -> list[str]:
+    """One path (a per-subject job) or the list of a job for all subjects, as a list."""
+    return [value] if isinstance(value, str) else list(value)
+
+
 subjects = list(snakemake.params.subjects) or [snakemake.wildcards.subject]
-nc_files = list(snakemake.output.nc)
-excluded_files = list(snakemake.output.excluded)
-log_files = list(snakemake.log)
+nc_files = _paths(snakemake.output.nc)
+excluded_files = _paths(snakemake.output.excluded)
+log_files = _paths(snakemake.log[0]) if len(subjects) == 1 else list(snakemake.log)
+if not len(nc_files) == len(excluded_files) == len(log_files) == len(subjects):
+    raise RuntimeError(
+        f"exp_preprocess: {len(subjects)} subjects but {len(nc_files)} NetCDF, "
+        f"{len(excluded_files)} exclusion and {len(log_files)} log paths"
+    )
 
 
 def preprocess_one(k: int) -> None:
