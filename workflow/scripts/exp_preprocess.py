@@ -23,14 +23,14 @@ from vprun.settings import LabSettings
 
 
 def _paths(value) -> list[str]:
-    """One path (a per-subject job) or the list of a job for all subjects, as a list."""
+    """An output: one path (a per-subject job) or the list of a job for all subjects, as a list."""
     return [value] if isinstance(value, str) else list(value)
 
 
 subjects = list(snakemake.params.subjects) or [snakemake.wildcards.subject]
 nc_files = _paths(snakemake.output.nc)
 excluded_files = _paths(snakemake.output.excluded)
-log_files = _paths(snakemake.log[0]) if len(subjects) == 1 else list(snakemake.log)
+log_files = list(snakemake.log)  # a list of log paths either way
 if not len(nc_files) == len(excluded_files) == len(log_files) == len(subjects):
     raise RuntimeError(
         f"exp_preprocess: {len(subjects)} subjects but {len(nc_files)} NetCDF, "

@@ -137,18 +137,27 @@ def solve_base_gait(
         apex = np.array([0.0, vals["z"], vals["theta"], speed, 0.0, vals["thetadot"]])
         return prm, tl, apex
 
-    def residual(u):
+    def step_from(u):
+        """The stance of the unknowns ``u``, with the parameters and apex they stand for."""
         prm, tl, apex = unpack(u)
-        res = step(
+        return (
+            prm,
+            tl,
             apex,
-            params=prm,
-            theta_l=tl,
-            r_vp=r_vp,
-            theta_vp=theta_vp,
-            settings=settings,
-            limits=limits,
-            n_samples=n_samples,
+            step(
+                apex,
+                params=prm,
+                theta_l=tl,
+                r_vp=r_vp,
+                theta_vp=theta_vp,
+                settings=settings,
+                limits=limits,
+                n_samples=n_samples,
+            ),
         )
+
+    def residual(u):
+        _, _, apex, res = step_from(u)
         if not res.ok:
             fails.append(res.reason)
             return np.full(4, 1e3)
@@ -170,17 +179,7 @@ def solve_base_gait(
         message = sol.message
     except (ValueError, FloatingPointError) as exc:  # pragma: no cover - defensive
         u, message = x0, str(exc)
-    prm, tl, apex = unpack(u)
-    res = step(
-        apex,
-        params=prm,
-        theta_l=tl,
-        r_vp=r_vp,
-        theta_vp=theta_vp,
-        settings=settings,
-        limits=limits,
-        n_samples=n_samples,
-    )
+    prm, tl, apex, res = step_from(u)
     if not res.ok:
         return BaseGait(
             "fall",
