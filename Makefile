@@ -5,12 +5,13 @@
 #   make demo   the small config (tests/configs/small.yaml) end to end, a few minutes
 #   make lint   ruff check, ruff format --check, snakefmt --check, snakemake --lint
 #   make slurm-env  add the SLURM executor plugin (environment-lock-slurm.txt) for cluster runs
+#   make numba-cache  compile the TSLIP kernels into the environment's numba cache (run, test, demo do it)
 PYTHON ?= python3.11
 VENV   ?= .venv
 BIN     = $(VENV)/bin
 STAMP   = $(VENV)/.installed
 
-.PHONY: run test test-fast demo lint report lock clean slurm-env
+.PHONY: run test test-fast demo lint report lock clean slurm-env numba-cache
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -37,13 +38,26 @@ $(SLURM_STAMP): environment-lock-slurm.txt $(STAMP)
 
 slurm-env: $(SLURM_STAMP)
 
+# The environment's numba cache (<venv>/numba-cache, see workflow/rules/common.smk): the TSLIP kernels
+# compiled once per environment (about 20 CPU-s), so that a clean build of results/ loads them. Refilled
+# when kernels.py changes; `rm -rf $(VENV)/numba-cache` makes every build compile into .numba-cache/.
+NUMBA_CACHE = $(VENV)/numba-cache
+NUMBA_STAMP = $(NUMBA_CACHE)/.filled
+$(NUMBA_STAMP): src/vprun/tslip/kernels.py $(STAMP)
+	@echo "== compiling the TSLIP kernels into $(NUMBA_CACHE) (numba's cache for every build of this environment)"
+	mkdir -p $(NUMBA_CACHE)
+	NUMBA_CACHE_DIR="$(abspath $(NUMBA_CACHE))" $(BIN)/python -c "from vprun.tslip.engine import compile_kernels; compile_kernels()"
+	touch $(NUMBA_STAMP)
+
+numba-cache: $(NUMBA_STAMP)
+
 # run: the whole workflow, then the HTML report; the last line is the reproduction summary.
-run: $(STAMP)
+run: $(STAMP) $(NUMBA_STAMP)
 	PATH="$(abspath $(BIN)):$$PATH" $(BIN)/snakemake -c2 --workflow-profile workflow/profiles/default
 	PATH="$(abspath $(BIN)):$$PATH" $(BIN)/snakemake -c2 --workflow-profile workflow/profiles/default --report results/report.html
 	@cat results/reproduction/summary.txt
 
-test: $(STAMP)
+test: $(STAMP) $(NUMBA_STAMP)
 	PATH="$(abspath $(BIN)):$$PATH" $(BIN)/python -m pytest
 
 # Unit tests only: every test that runs Snakemake is marked integration, workflow or slurm.
@@ -51,7 +65,7 @@ test-fast: $(STAMP)
 	PATH="$(abspath $(BIN)):$$PATH" $(BIN)/python -m pytest -m "not integration and not workflow and not slurm"
 
 # The small configuration end to end, into results/ like `make run`.
-demo: $(STAMP)
+demo: $(STAMP) $(NUMBA_STAMP)
 	PATH="$(abspath $(BIN)):$$PATH" $(BIN)/snakemake -c2 --workflow-profile workflow/profiles/default \
 		--configfile config/config.yaml tests/configs/small.yaml
 
@@ -63,7 +77,7 @@ lint: $(STAMP)
 	$(BIN)/snakefmt --check $(SMK_FILES)
 	PATH="$(abspath $(BIN)):$$PATH" $(BIN)/snakemake --lint
 
-report: $(STAMP)
+report: $(STAMP) $(NUMBA_STAMP)
 	PATH="$(abspath $(BIN)):$$PATH" $(BIN)/snakemake -c2 --workflow-profile workflow/profiles/default --report results/report.html
 
 # Regenerate the pinned lock from requirements.in (needs uv: pip install uv).

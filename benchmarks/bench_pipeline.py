@@ -15,9 +15,17 @@ Measures, in a temporary copy of the project with the default (paper-scale) conf
 * the rerun after changing ``simulation.controller.k_vp`` by +0.025 (target ≤ 60 s; the default
   is 0, so the former x 1.1 changed nothing),
 
-and, with ``--twice``, a second clean build in another copy whose
-``results/MANIFEST.sha256`` must equal the first (issue 6: two clean builds of
-the default config give identical manifests). Writes the figures to
+The clean build is measured twice, in two copies, with numba's cache in two states:
+
+* ``cold``: ``NUMBA_CACHE_DIR`` is a new, empty folder of the copy, so the build compiles every
+  numba kernel (the warm-up job compiles the TSLIP kernels, the generator its own);
+* ``env``: the environment's cache (``<venv>/numba-cache``, which ``make`` fills when it installs
+  the environment; workflow/rules/common.smk uses it when it exists). The benchmark fills it first
+  (untimed, as ``make numba-cache`` does) when it is missing, and says whether it did.
+
+Their ``results/MANIFEST.sha256`` must be equal (issue 6: two clean builds of the default config
+give identical manifests; the numba cache must not change a result). With ``--twice`` a third
+clean build (cold cache again) is compared too. Writes the figures to
 ``results/benchmarks/pipeline.json`` of this checkout, with the 1-minute load average before and
 after each measurement (the machine is shared). ``docs/benchmarks.md`` keeps the latest figures.
 
@@ -68,11 +76,18 @@ def _load() -> float:
     return round(os.getloadavg()[0], 2)
 
 
-def _snakemake(work: Path, *args: str, cpu_log: Path | None = None) -> float:
+#: The environment's numba cache (workflow/rules/common.smk uses it when the folder exists).
+ENV_NUMBA_CACHE = Path(sys.prefix) / "numba-cache"
+
+
+def _snakemake(
+    work: Path, *args: str, cpu_log: Path | None = None, numba_cache: Path | None = None
+) -> float:
+    """Run ``snakemake -c2 ARGS`` in ``work``; numba's cache is ``numba_cache`` (None: common.smk's)."""
     env = dict(os.environ, PATH=f"{BIN}{os.pathsep}{os.environ.get('PATH', '')}")
-    env.pop(
-        "NUMBA_CACHE_DIR", None
-    )  # the copy's own .numba-cache (common.smk): a clean build compiles
+    env.pop("NUMBA_CACHE_DIR", None)
+    if numba_cache is not None:
+        env["NUMBA_CACHE_DIR"] = str(numba_cache)
     if cpu_log is not None:
         env["PYTHONPATH"] = os.pathsep.join(
             [str(JOB_CPU_HOOK), *filter(None, [os.environ.get("PYTHONPATH")])]
@@ -96,6 +111,28 @@ def _copy(work: Path) -> None:
             shutil.copytree(src, work / item, ignore=shutil.ignore_patterns("__pycache__", "raw"))
         else:
             shutil.copy2(src, work / item)
+
+
+def fill_env_numba_cache() -> bool:
+    """Compile the TSLIP kernels into the environment's cache, as ``make numba-cache`` does.
+
+    Returns whether it had to (False: the cache was filled before, e.g. by ``make``). Untimed.
+    """
+    stamp = ENV_NUMBA_CACHE / ".filled"
+    if stamp.is_file():
+        return False
+    ENV_NUMBA_CACHE.mkdir(parents=True, exist_ok=True)
+    subprocess.run(
+        [
+            sys.executable,
+            "-c",
+            "from vprun.tslip.engine import compile_kernels; compile_kernels()",
+        ],
+        env=dict(os.environ, NUMBA_CACHE_DIR=str(ENV_NUMBA_CACHE)),
+        check=True,
+    )
+    stamp.touch()
+    return True
 
 
 def job_times(log_text: str) -> list[dict]:
@@ -186,41 +223,68 @@ def clean_build_breakdown(work: Path, cpu_log: Path) -> dict:
     }
 
 
+def clean_build(work: Path, tmp: Path, label: str, numba_cache: Path | None) -> dict:
+    """One clean ``snakemake -c2`` in a new copy ``work``: wall, CPU of all processes, breakdown."""
+    _copy(work)
+    cpu_log = tmp / f"job_cpu_{label}.jsonl"
+    load_before = _load()
+    cpu0 = _cpu_children()
+    wall = _snakemake(work, cpu_log=cpu_log, numba_cache=numba_cache)
+    cpu = _cpu_children() - cpu0
+    return {
+        "wall_s": round(wall, 2),
+        "cpu_s": round(cpu, 2),
+        "load_average_1min": {"before": load_before, "after": _load()},
+        "numba_cache": "a new, empty folder (everything compiles)"
+        if numba_cache is not None
+        else f"the environment's, {ENV_NUMBA_CACHE}",
+        **clean_build_breakdown(work, cpu_log),
+    }
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--twice", action="store_true", help="a second clean build, manifests compared")
+    ap.add_argument(
+        "--twice", action="store_true", help="a third clean build (cold cache), manifest compared"
+    )
     ap.add_argument("--out", default=str(ROOT / "results" / "benchmarks" / "pipeline.json"))
-    ap.add_argument("--save-manifest", help="copy the clean build's MANIFEST.sha256 here")
+    ap.add_argument("--save-manifest", help="copy the cold-cache build's MANIFEST.sha256 here")
     args = ap.parse_args()
-    identical = None
-    loads = {"before_clean": _load()}
-    with tempfile.TemporaryDirectory(prefix="vprun-bench-") as tmp:
-        work = Path(tmp) / "proj"
-        _copy(work)
-        cpu_log = Path(tmp) / "job_cpu.jsonl"
-        cpu0 = _cpu_children()
-        clean = _snakemake(work, cpu_log=cpu_log)
-        clean_cpu = _cpu_children() - cpu0
-        loads["after_clean"] = _load()
-        breakdown = clean_build_breakdown(work, cpu_log)
+    loads = {}
+    with tempfile.TemporaryDirectory(prefix="vprun-bench-") as tmp_name:
+        tmp = Path(tmp_name)
+        cold_dir, env_dir = tmp / "cold", tmp / "env"
+        cold = clean_build(cold_dir, tmp, "cold", numba_cache=cold_dir / ".numba-cache-cold")
+        filled_now = fill_env_numba_cache()
+        env = clean_build(env_dir, tmp, "env", numba_cache=None)
+        manifests = {
+            "cold": (cold_dir / "results" / "MANIFEST.sha256").read_text(),
+            "env": (env_dir / "results" / "MANIFEST.sha256").read_text(),
+        }
+        shutil.rmtree(env_dir)
         if args.save_manifest:
-            shutil.copy2(work / "results" / "MANIFEST.sha256", args.save_manifest)
+            shutil.copy2(cold_dir / "results" / "MANIFEST.sha256", args.save_manifest)
         if args.twice:
-            other = Path(tmp) / "proj2"
+            other = tmp / "cold2"
             _copy(other)
-            _snakemake(other)
-            first = (work / "results" / "MANIFEST.sha256").read_text()
-            second = (other / "results" / "MANIFEST.sha256").read_text()
-            identical = first == second
-            if not identical:
-                diff = sorted(set(first.splitlines()) ^ set(second.splitlines()))
-                print("manifests differ:\n" + "\n".join(diff[:40]), file=sys.stderr)
+            _snakemake(other, numba_cache=other / ".numba-cache-cold")
+            manifests["cold2"] = (other / "results" / "MANIFEST.sha256").read_text()
             shutil.rmtree(other)
+        first = manifests["cold"]
+        identical = all(text == first for text in manifests.values())
+        if not identical:
+            for name, text in manifests.items():
+                diff = sorted(set(first.splitlines()) ^ set(text.splitlines()))
+                if diff:
+                    print(
+                        f"manifests cold/{name} differ:\n" + "\n".join(diff[:40]), file=sys.stderr
+                    )
+        work = cold_dir  # the reruns: in the cold build's copy, its cache now filled
         loads["before_noop"] = _load()
         noops, noop_cpu = [], []
         for _ in range(3):
             c0 = _cpu_children()
-            noops.append(_snakemake(work))
+            noops.append(_snakemake(work, numba_cache=work / ".numba-cache-cold"))
             noop_cpu.append(_cpu_children() - c0)
         loads["after_noop"] = _load()
         cfg = yaml.safe_load((work / "config" / "config.yaml").read_text())
@@ -230,15 +294,34 @@ def main() -> None:
         )
         loads["before_k_vp"] = _load()
         c0 = _cpu_children()
-        rerun = _snakemake(work, "--configfile", "config/config.yaml", "kvp.yaml")
+        rerun = _snakemake(
+            work,
+            "--configfile",
+            "config/config.yaml",
+            "kvp.yaml",
+            numba_cache=work / ".numba-cache-cold",
+        )
         rerun_cpu = _cpu_children() - c0
         loads["after_k_vp"] = _load()
+    loads = {
+        "before_clean": cold["load_average_1min"]["before"],
+        "after_clean": cold["load_average_1min"]["after"],
+        "before_clean_env_cache": env["load_average_1min"]["before"],
+        "after_clean_env_cache": env["load_average_1min"]["after"],
+        **loads,
+    }
     record = {
         "date_utc": datetime.datetime.now(datetime.UTC).strftime("%Y-%m-%d %H:%M"),
-        "clean_build_s": round(clean, 2),
+        # cold numba cache: every kernel compiles in the build
+        "clean_build_s": cold["wall_s"],
         "clean_build_target_s": 45,
-        "clean_build_cpu_s": round(clean_cpu, 2),
+        "clean_build_cpu_s": cold["cpu_s"],
         "clean_build_cpu_target_s": 80,
+        # the environment's numba cache (filled by make): the kernels load
+        "clean_build_env_cache_s": env["wall_s"],
+        "clean_build_env_cache_cpu_s": env["cpu_s"],
+        "env_numba_cache": str(ENV_NUMBA_CACHE),
+        "env_numba_cache_filled_by_benchmark": filled_now,
         "noop_rerun_s": round(min(noops), 2),
         "noop_reruns_s": [round(v, 2) for v in noops],
         "noop_reruns_cpu_s": [round(v, 2) for v in noop_cpu],
@@ -252,17 +335,24 @@ def main() -> None:
         "k_vp_rerun_s": round(rerun, 2),
         "k_vp_rerun_cpu_s": round(rerun_cpu, 2),
         "k_vp_rerun_target_s": 60,
+        "clean_builds_compared": list(manifests),
         "two_clean_builds_identical_manifests": identical,
         "cores": 2,
         "cpu_count": os.cpu_count(),
-        "clean_build": breakdown,
+        "clean_build": cold,
+        "clean_build_env_cache": env,
     }
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(record, indent=2) + "\n")
-    summary = {k: v for k, v in record.items() if k != "clean_build"}
-    summary["cpu_by_script"] = breakdown["cpu_by_script"]
-    summary["critical_path"] = breakdown["critical_path"]
+    summary = {
+        k: v for k, v in record.items() if not k.startswith("clean_build") or k.endswith("_s")
+    }
+    for key in ("clean_build", "clean_build_env_cache"):
+        summary[key] = {
+            "cpu_by_script": record[key]["cpu_by_script"],
+            "critical_path": record[key]["critical_path"],
+        }
     print(json.dumps(summary, indent=2))
 
 

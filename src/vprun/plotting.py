@@ -20,12 +20,15 @@ import matplotlib
 matplotlib.use("Agg")
 
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.layout_engine import PlaceHolderLayoutEngine  # noqa: E402
+from matplotlib.transforms import Bbox  # noqa: E402
 
 from vprun.outputs import atomic_path  # noqa: E402
 
 __all__ = [
     "plt",
     "save_figure",
+    "tight_bbox",
     "PALETTE",
     "CONDITION_COLOURS",
     "STEP_COLOURS",
@@ -138,12 +141,38 @@ _PNG_META = {"Software": None}
 _PDF_META = {"Creator": None, "Producer": None, "CreationDate": None, "ModDate": None}
 
 
+def tight_bbox(fig, *, dpi: int = 150) -> Bbox:
+    """The figure's tight bounding box (inches) with ``savefig.pad_inches``, measured at ``dpi``.
+
+    What ``savefig(bbox_inches="tight")`` crops to, measured once on an Agg renderer at ``dpi``
+    (the PNG's): "tight" would lay the figure out and measure it again for every file saved.
+    """
+    old_dpi = fig.dpi
+    fig.dpi = dpi
+    try:
+        fig.draw_without_rendering()
+        bbox = fig.get_tightbbox(fig.canvas.get_renderer())
+    finally:
+        fig.dpi = old_dpi
+    return bbox.padded(matplotlib.rcParams["savefig.pad_inches"])
+
+
 def save_figure(fig, paths: Iterable[str | os.PathLike[str]], *, dpi: int = 150) -> None:
-    """Save ``fig`` to each path (format from the suffix), atomically, then close it."""
+    """Save ``fig`` to each path (format from the suffix), atomically, then close it.
+
+    Every file is cropped to the same tight bounding box (:func:`tight_bbox`, measured once). The
+    PNG is the one ``bbox_inches="tight"`` gives; a PDF's page may differ from it by under a point
+    (text extents measured by Agg instead of the PDF backend). A figure laid out by
+    ``fig.tight_layout()`` keeps no layout engine for ``savefig`` to run again.
+    """
     plt.rcParams["svg.hashsalt"] = "vprun"
+    if isinstance(fig.get_layout_engine(), PlaceHolderLayoutEngine):
+        # left behind by fig.tight_layout(): it lays nothing out, but makes savefig draw once more
+        fig.set_layout_engine(None)
+    bbox = tight_bbox(fig, dpi=dpi)
     for path in paths:
         suffix = os.fspath(path).rsplit(".", 1)[-1].lower()
         meta = _PDF_META if suffix == "pdf" else _PNG_META if suffix == "png" else None
         with atomic_path(path) as tmp:
-            fig.savefig(tmp, format=suffix, dpi=dpi, metadata=meta, bbox_inches="tight")
+            fig.savefig(tmp, format=suffix, dpi=dpi, metadata=meta, bbox_inches=bbox)
     plt.close(fig)

@@ -13,11 +13,19 @@ except ModuleNotFoundError as exc:  # pragma: no cover - message for a user
 check_config_files([*workflow.configfiles, *workflow.overwrite_configfiles])
 validate_config(config, workflow.source_path("../schemas/config.schema.yaml"))
 
-# numba's on-disk cache inside the project: the warm-up job (rule numba_warmup) compiles the
-# TSLIP kernels once, every later job (local or on a cluster node) loads them. Jobs inherit it.
+# numba's on-disk cache: the warm-up job (rule numba_warmup) compiles the TSLIP kernels once, every
+# later job (local or on a cluster node) loads them. Jobs inherit the variable. The cache is the
+# environment's, <venv>/numba-cache, where `make` filled it when it installed the environment (so a
+# clean build of results/ loads the kernels compiled then); else .numba-cache inside the project.
+# A NUMBA_CACHE_DIR set by the caller wins.
 import os as _os
+import sys as _sys
 
-NUMBA_CACHE_DIR = _os.environ.setdefault("NUMBA_CACHE_DIR", _os.path.abspath(".numba-cache"))
+ENV_NUMBA_CACHE = _os.path.join(_sys.prefix, "numba-cache")
+NUMBA_CACHE_DIR = _os.environ.setdefault(
+    "NUMBA_CACHE_DIR",
+    ENV_NUMBA_CACHE if _os.path.isdir(ENV_NUMBA_CACHE) else _os.path.abspath(".numba-cache"),
+)
 NUMBA_WARMUP = ".numba-cache/tslip_kernels.compiled"
 
 # The project folder (where the Snakefile lives) and a path into it, relative to the working

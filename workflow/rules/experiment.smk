@@ -38,9 +38,13 @@ rule exp_preprocess:
     priority: 10
     conda:
         CONDA_ENV
-    # one worker per subject, at most 4; Snakemake lowers it to --cores (not read here: commands
-    # such as --summary run without --cores)
-    threads: max(1, min(4, len(SUBJECTS))) if _PREPROCESS_BATCHED else 1
+    # One thread: Snakemake starts a job only when all its threads are free at once, and its
+    # priority ranks only the jobs that fit into the free cores. With threads: 2 on two cores, each
+    # core freed by a finished job went to the next 1-thread simulation job, and the preprocessing
+    # (the clean build's critical path) waited 40 s for both to be free together. With one thread it
+    # takes the first free core. For a rerun of the experimental half alone, the subjects can be
+    # shared among worker processes: `snakemake --set-threads exp_preprocess=2`.
+    threads: 1
     params:
         # the subjects of the job, in the order of its outputs (empty: the {subject} wildcard)
         subjects=SUBJECTS if _PREPROCESS_BATCHED else [],

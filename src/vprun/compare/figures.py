@@ -89,8 +89,12 @@ def _side_by_side(
     spread: str | None,
     height_per_row: float = 2.1,
     exp: str = "experiment",
+    title: str,
 ):
-    """Rows: (level, perturbed) per variable; columns: experiment, model; shared y per variable."""
+    """Rows: (level, perturbed) per variable; columns: experiment, model; shared y per variable.
+
+    ``title`` is the figure's suptitle; the layout is made once, with it.
+    """
     n_rows = 2 * len(variables)
     fig, axes = plt.subplots(
         n_rows, 2, figsize=(9.0, height_per_row * n_rows), squeeze=False, sharex=True
@@ -126,46 +130,48 @@ def _side_by_side(
         hi = max(a.get_ylim()[1] for a in group)
         for a in group:
             a.set_ylim(lo, hi)
+    fig.suptitle(title, fontsize=10)
     fig.tight_layout()
     return fig
 
 
 def com_states(curves: xr.Dataset, *, spread: str = "se", exp: str = "experiment"):
     """CoM height (a), horizontal CoM velocity (b), trunk angle (c) (paper figure 9 / A5)."""
-    fig = _side_by_side(
+    return _side_by_side(
         curves,
         ["com_height_m", "com_vx_m_per_s", "trunk_angle_deg"],
         ["a", "b", "c"],
         spread=spread,
         exp=exp,
+        title=f"Paper figure {'9' if spread == 'se' else 'A5'}: CoM height (a), horizontal CoM "
+        f"velocity (b) and trunk angle (c), {exp} vs. model",
     )
-    fig.suptitle(
-        f"Paper figure {'9' if spread == 'se' else 'A5'}: CoM height (a), horizontal CoM velocity (b) "
-        f"and trunk angle (c), {exp} vs. model",
-        fontsize=10,
-    )
-    fig.tight_layout()
-    return fig
 
 
 def kinetic_energy(curves: xr.Dataset, *, spread: str = "se", exp: str = "experiment"):
     """CoM kinetic energy per body mass (paper figure 10)."""
-    fig = _side_by_side(
-        curves, ["kinetic_energy_j_per_kg"], ["a"], spread=spread, height_per_row=2.8, exp=exp
+    return _side_by_side(
+        curves,
+        ["kinetic_energy_j_per_kg"],
+        ["a"],
+        spread=spread,
+        height_per_row=2.8,
+        exp=exp,
+        title=f"Paper figure 10: CoM kinetic energy, {exp} vs. model",
     )
-    fig.suptitle(f"Paper figure 10: CoM kinetic energy, {exp} vs. model", fontsize=10)
-    fig.tight_layout()
-    return fig
 
 
 def potential_energy(curves: xr.Dataset, *, spread: str = "se", exp: str = "experiment"):
     """CoM potential energy per body mass (paper figure 11)."""
-    fig = _side_by_side(
-        curves, ["potential_energy_j_per_kg"], ["a"], spread=spread, height_per_row=2.8, exp=exp
+    return _side_by_side(
+        curves,
+        ["potential_energy_j_per_kg"],
+        ["a"],
+        spread=spread,
+        height_per_row=2.8,
+        exp=exp,
+        title=f"Paper figure 11: CoM potential energy, {exp} vs. model",
     )
-    fig.suptitle(f"Paper figure 11: CoM potential energy, {exp} vs. model", fontsize=10)
-    fig.tight_layout()
-    return fig
 
 
 def energy_sd(curves: xr.Dataset, *, exp: str = "experiment"):

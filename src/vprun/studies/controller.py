@@ -19,7 +19,7 @@ import itertools
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from vprun.settings import (
     ClaimsSettings,
@@ -29,11 +29,14 @@ from vprun.settings import (
     ModelSettings,
     StepdownSettings,
 )
-from vprun.tslip.configure import controller_schedule, drop_controller, fall_limits, solver_settings
-from vprun.tslip.gait import BaseGait
-from vprun.tslip.quantities import step_quantities
-from vprun.tslip.recovery import RecoveryMeasure, recovery_measure
-from vprun.tslip.stepdown import simulate_stepdown
+
+if TYPE_CHECKING:
+    from vprun.tslip.gait import BaseGait
+    from vprun.tslip.recovery import RecoveryMeasure
+
+# The simulation (vprun.tslip: the engine, numba and scipy, about 1 CPU-s of imports) is imported
+# by the functions that simulate: the settings, their labels and the claims' verdict
+# (vprun.studies.claims, the study figures) need none of it.
 
 __all__ = [
     "SETTING_KEYS",
@@ -141,6 +144,14 @@ def run_gait(
     The controller is ``schedule`` with the setting's values (:func:`controller_schedule`);
     without a schedule the setting gives every value.
     """
+    from vprun.tslip.configure import (
+        controller_schedule,
+        drop_controller,
+        fall_limits,
+        solver_settings,
+    )
+    from vprun.tslip.stepdown import simulate_stepdown
+
     ctrl = drop_controller(controller_schedule(schedule, **dict(setting)), dz)
     return simulate_stepdown(
         base,
@@ -155,6 +166,8 @@ def run_gait(
 
 
 def _measure(base, model, setting, dz, n_steps, tol) -> RecoveryMeasure:
+    from vprun.tslip.recovery import recovery_measure
+
     run = run_gait(base, model, None, setting, dz, n_steps=n_steps)
     return recovery_measure(
         run, base.apex, tol=tol, l0=base.params.leg_length_m, g=base.params.gravity_m_per_s2
@@ -251,6 +264,9 @@ def evaluate_setting(
     """Simulate the step-downs ``dzs`` (``stepdown.n_steps`` steps), find the largest
     recoverable drop and the step-1 quantities at ``claims.dz_m``. The setting gives the
     whole controller."""
+    from vprun.tslip.quantities import step_quantities
+    from vprun.tslip.recovery import recovery_measure
+
     n_steps = int(stepdown.n_steps)
     tol = float(stepdown.recovery_tol)
     claim_dz = float(claims.dz_m)
