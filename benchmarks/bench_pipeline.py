@@ -116,10 +116,12 @@ def _copy(work: Path) -> None:
 def fill_env_numba_cache() -> bool:
     """Compile the TSLIP kernels into the environment's cache, as ``make numba-cache`` does.
 
-    Returns whether it had to (False: the cache was filled before, e.g. by ``make``). Untimed.
+    Returns whether it had to (False: the cache was filled, e.g. by ``make``, after the kernels'
+    source last changed). Untimed.
     """
     stamp = ENV_NUMBA_CACHE / ".filled"
-    if stamp.is_file():
+    kernels = Path(importlib.util.find_spec("vprun.tslip.kernels").origin)
+    if stamp.is_file() and stamp.stat().st_mtime >= kernels.stat().st_mtime:
         return False
     ENV_NUMBA_CACHE.mkdir(parents=True, exist_ok=True)
     subprocess.run(
