@@ -46,6 +46,8 @@ if DATA_SOURCE == "synthetic":
         priority: 10
         conda:
             CONDA_ENV
+        # forked workers, one trial each at a time; the dataset's bytes do not depend on their number
+        threads: 2
         params:
             synthetic=config["synthetic"],
         script:

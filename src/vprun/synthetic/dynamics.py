@@ -30,10 +30,9 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 from numba import njit
-from scipy.integrate import solve_ivp
+from scipy.integrate import OdeSolution, solve_ivp
 
 from vprun import constants
-from vprun.synthetic.lsoda import lsoda_dense
 
 __all__ = [
     "G",
@@ -355,45 +354,71 @@ def simulate_stance(
     atol: float = 1e-11,
     compiled: bool = True,
 ):
-    """Integrate m a = GRF + m g over one stance (LSODA).
+    """Integrate m a = GRF + m g over one stance (DOP853, dense output).
 
     Parameters
     ----------
     state_td : array_like, shape (4,)
         (x, z, vx, vz) of the CoM at ``stance.t_td`` (m, m/s).
+    rtol, atol : float
+        Tolerances of DOP853's error norm (relative; absolute in m and m/s).
     compiled : bool
-        True: the compiled right-hand side :func:`_stance_rhs` through
-        :func:`vprun.synthetic.lsoda.lsoda_dense`;
-        False: the reference, :func:`stance_rhs_python` through ``scipy.integrate.solve_ivp``.
-        Both give the same bits.
+        True: the compiled right-hand side :func:`_stance_rhs` through the compiled DOP853 of
+        :mod:`vprun.synthetic.dop853`; False: the reference, :func:`stance_rhs_python` through
+        ``scipy.integrate.solve_ivp(method="DOP853")``. Both take the same steps; they differ
+        by the rounding of the stage sums only.
 
     Returns
     -------
-    scipy OdeSolution
-        Dense solution on [t_td, t_to]; ``sol(t)`` gives (4, n).
+    StanceSolution or scipy OdeSolution
+        Dense solution on [t_td, t_to]: ``sol(t)`` gives (4,) for a scalar ``t``, (4, n) for an
+        array; ``sol.ts`` are the step nodes (s).
     """
+    t_nodes = stance_nodes(stance)
     if compiled:
-        return lsoda_dense(
-            _stance_rhs,
-            stance.t_td,
-            stance.t_to,
+        # imported here: the integrator module compiles against this module's _stance_rhs
+        from vprun.synthetic.dop853 import stance_dop853
+
+        return stance_dop853(
+            t_nodes,
             state_td,
             rtol=rtol,
             atol=atol,
             args=(*_stance_parameters(stance), _SQUARE),
         )
-    res = solve_ivp(
-        stance_rhs_python(stance),
-        (stance.t_td, stance.t_to),
-        np.asarray(state_td, dtype=float),
-        method="LSODA",
-        rtol=rtol,
-        atol=atol,
-        dense_output=True,
-    )
-    if not res.success:  # pragma: no cover - smooth problem
-        raise RuntimeError(f"stance integration failed: {res.message}")
-    return res.sol
+    rhs = stance_rhs_python(stance)
+    y = np.asarray(state_td, dtype=float)
+    ts, interpolants = [t_nodes[0]], []
+    for t0, t1 in zip(t_nodes[:-1], t_nodes[1:], strict=True):
+        res = solve_ivp(rhs, (t0, t1), y, method="DOP853", rtol=rtol, atol=atol, dense_output=True)
+        if not res.success:  # pragma: no cover - smooth problem
+            raise RuntimeError(f"stance integration failed: {res.message}")
+        ts.extend(res.sol.ts[1:])
+        interpolants.extend(res.sol.interpolants)
+        y = res.y[:, -1]
+    return OdeSolution(np.array(ts), interpolants)
+
+
+def stance_nodes(stance: StanceSpec) -> np.ndarray:
+    """Start, non-smooth points and end of the stance's right-hand side (s), increasing.
+
+    The force is smooth on each segment between them: it has a kink in a higher derivative
+    where the impact transient ends (t_td + impact_s) and, with scatter, where the taper
+    (:data:`SCATTER_TAPER`) and the notch (:data:`SCATTER_NOTCH` around ``scatter_notch``)
+    start and end. Integrating segment by segment keeps these points out of the steps,
+    whose error estimate assumes a smooth solution.
+    """
+    fractions = []
+    if stance.scatter:
+        fractions += list(SCATTER_TAPER)
+        if stance.scatter_notch >= 0:
+            fractions += [
+                stance.scatter_notch + sign * d for d in SCATTER_NOTCH for sign in (-1, 1)
+            ]
+    inner = [stance.t_td + f * stance.duration for f in fractions if 0.0 < f < 1.0]
+    if stance.impact_n > 0 and stance.impact_s < stance.duration:
+        inner.append(stance.t_td + stance.impact_s)
+    return np.array([stance.t_td, *sorted(set(inner)), stance.t_to])
 
 
 def ballistic(state0, t0: float, t, /):

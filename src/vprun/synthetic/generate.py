@@ -13,7 +13,10 @@ quantity, evaluated on the noise-free analog samples (see config/README.md,
 
 from __future__ import annotations
 
+import contextlib
+import functools
 import math
+import multiprocessing
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -22,6 +25,7 @@ import numpy as np
 import pandas as pd
 
 from vprun.io.c3d import ANALOG_RATE_HZ, POINT_RATE_HZ, contract_plates, write_trial
+from vprun.synthetic.dop853 import compile_kernels
 from vprun.synthetic.recording import PLATE_ORIGIN_M, plate_loads, trial_markers
 from vprun.synthetic.spec import (
     CONDITIONS,
@@ -194,7 +198,23 @@ def _generate_trial(
     )
 
 
-def generate_dataset(out_dir: str | os.PathLike[str], /, *, settings: SyntheticSettings) -> dict:
+def _write_trial_file(job, /, *, subjects, settings: SyntheticSettings, out: Path) -> list:
+    """Generate one trial, write its C3D file and return its truth rows (one per step)."""
+    k, cond, trial, file = job
+    tr = generate_trial(subjects[k], cond, trial, settings=settings, subject_index=k, file=file)
+    write_trial(
+        out / file,
+        markers_m=tr.markers,
+        plate_signals=tr.plate_signals,
+        plates=tr.plates,
+        condition=cond,
+    )
+    return tr.truth
+
+
+def generate_dataset(
+    out_dir: str | os.PathLike[str], /, *, settings: SyntheticSettings, workers: int = 1
+) -> dict:
     """Write the synthetic contract dataset folder.
 
     Writes ``subjects.csv``, ``trials.csv``, one C3D per trial in a subfolder
@@ -202,6 +222,13 @@ def generate_dataset(out_dir: str | os.PathLike[str], /, *, settings: SyntheticS
     ``ground_truth_subjects.csv`` (per subject, condition and step: medians
     over trials, the subject-level model VP and the R^2 of the noise-free
     lines).
+
+    Parameters
+    ----------
+    workers : int
+        Processes that generate and write the trials (forked; 1: this process). Every trial
+        depends only on the seed and its own identifiers, and the tables are assembled in the
+        order of the trial list, so the folder has the same bytes for any number of workers.
 
     Returns
     -------
@@ -233,20 +260,24 @@ def generate_dataset(out_dir: str | os.PathLike[str], /, *, settings: SyntheticS
             for s in subjects
         ]
     )
+    jobs = [(by_id[sid][0], cond, trial, file) for sid, cond, trial, file in trials]
+    one = functools.partial(_write_trial_file, subjects=subjects, settings=settings, out=out)
     rows, lines = [], {}
-    for sid, cond, trial, file in progress(trials, "synthetic trials"):
-        k, subj = by_id[sid]
-        tr = generate_trial(subj, cond, trial, settings=settings, subject_index=k, file=file)
-        write_trial(
-            out / file,
-            markers_m=tr.markers,
-            plate_signals=tr.plate_signals,
-            plates=tr.plates,
-            condition=cond,
-        )
-        for row in tr.truth:
-            lines.setdefault((sid, cond, row["step"]), []).append(row.pop("_lines"))
-            rows.append(row)
+    with contextlib.ExitStack() as stack:
+        if workers > 1 and len(jobs) > 1:
+            # compile (or load) the stance integrator once, here, before the workers fork
+            compile_kernels()
+            ctx = multiprocessing.get_context("fork")
+            pool = stack.enter_context(ctx.Pool(min(workers, len(jobs))))
+            truths = pool.imap(one, jobs, chunksize=1)  # in the order of the jobs
+        else:
+            truths = map(one, jobs)
+        for (sid, cond, _, _), truth in zip(
+            trials, progress(truths, "synthetic trials", total=len(jobs)), strict=True
+        ):
+            for row in truth:
+                lines.setdefault((sid, cond, row["step"]), []).append(row.pop("_lines"))
+                rows.append(row)
     truth = pd.DataFrame(rows)[TRUTH_COLUMNS]
     subj_rows = []
     for (sid, cond, step), grp in truth.groupby(["subject", "condition", "step"], sort=False):
