@@ -330,19 +330,17 @@ def _sha(path):
     return hashlib.sha256(path.read_bytes()).hexdigest()
 
 
-def test_same_seed_gives_identical_bytes_and_another_seed_does_not(dataset, tmp_path):
-    root, _ = dataset
+def test_same_seed_gives_identical_bytes_with_one_or_two_workers_and_another_seed_does_not(
+    dataset, tmp_path
+):
+    root, _ = dataset  # one process
     few = SyntheticSettings(scale="small")
     again = tmp_path / "again"
-    generate_dataset(again, settings=few)
-    for name in (
-        "subjects.csv",
-        "trials.csv",
-        "ground_truth.csv",
-        "ground_truth_subjects.csv",
-        "S02/S02_C10_03.c3d",
-        "S01/S01_V0_01.c3d",
-    ):
+    generate_dataset(again, settings=few, workers=2)  # a second run, two forked workers
+    files = sorted(p.relative_to(root) for p in root.rglob("*") if p.is_file())
+    assert files == sorted(p.relative_to(again) for p in again.rglob("*") if p.is_file())
+    assert len(files) == 4 + len(trial_list(few))
+    for name in files:
         assert _sha(again / name) == _sha(root / name), name
     other = generate_trial(
         draw_subjects(SyntheticSettings(scale="small", seed=1))[0],

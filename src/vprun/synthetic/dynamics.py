@@ -456,6 +456,7 @@ def shape_scatter(
     notch: float | None = None,
     tol: float = 1e-13,
     max_iter: int = 30,
+    basis=None,
 ):
     """Minimal change of the scatter coefficients so that the LS VP of the scattered lines is ``vp``.
 
@@ -479,6 +480,8 @@ def shape_scatter(
         Target VP (m).
     notch : float, optional
         Notch of the scatter envelope (see :func:`scatter_basis`).
+    basis : array_like, shape (K, n), optional
+        ``scatter_basis(s, K, notch)``, if the caller has it already.
 
     Returns
     -------
@@ -489,7 +492,7 @@ def shape_scatter(
     c = np.asarray(points, dtype=float)
     th0 = np.asarray(theta_line, dtype=float)
     r = np.hypot(vp[0] - c[0], vp[1] - c[1])
-    basis = scatter_basis(s, b.size, notch)
+    basis = scatter_basis(s, b.size, notch) if basis is None else np.asarray(basis, dtype=float)
     for _ in range(max_iter):
         delta = b @ basis
         th = th0 + delta

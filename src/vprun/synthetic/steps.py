@@ -123,13 +123,16 @@ def _shaped_stance(
         # shaping changes the RMS and rescaling keeps the shaped property to first order: alternate.
         for _ in range(3):
             coeffs = shape_scatter(
-                coeffs, points=c, theta_line=theta_line, s=s90, vp=vp, notch=notch
+                coeffs, points=c, theta_line=theta_line, s=s90, vp=vp, notch=notch, basis=basis
             )
             coeffs = coeffs * rms_target / float(np.sqrt(np.mean((coeffs @ basis) ** 2)))
         candidate = with_scatter(
-            spec, shape_scatter(coeffs, points=c, theta_line=theta_line, s=s90, vp=vp, notch=notch)
+            spec,
+            shape_scatter(
+                coeffs, points=c, theta_line=theta_line, s=s90, vp=vp, notch=notch, basis=basis
+            ),
         )
-        if _braking_end_is_clear(candidate, sol0, t_grid):
+        if _braking_end_is_clear(candidate, sol0, t_grid[i0 : i1 + 1]):
             break
     spec = candidate
     for it in range(max_iter + 1):
@@ -143,7 +146,15 @@ def _shaped_stance(
         theta_line = np.arctan2(vp[0] - c[0], vp[1] - c[1])
         spec = with_scatter(
             spec,
-            shape_scatter(spec.scatter, points=c, theta_line=theta_line, s=s90, vp=vp, notch=notch),
+            shape_scatter(
+                spec.scatter,
+                points=c,
+                theta_line=theta_line,
+                s=s90,
+                vp=vp,
+                notch=notch,
+                basis=basis,
+            ),
         )
     return spec, sol, err
 
@@ -156,18 +167,14 @@ class PlateFitError(ValueError):
         self.too_long = too_long
 
 
-def _braking_end_is_clear(
-    spec: StanceSpec, sol, t_grid, *, margin: float = BRAKING_MIN_MARGIN
-) -> bool:
+def _braking_end_is_clear(spec: StanceSpec, sol, t, *, margin: float = BRAKING_MIN_MARGIN) -> bool:
     """True if the cumulative Fx impulse of the stance has one minimum lower than every other by ``margin``.
 
-    ``margin`` is relative to the braking impulse; plate noise changes the
-    minima by ~0.1 %, so a clear margin makes the end of net braking (contract
-    §6 impulses) the same for the truth and for any analysis.
+    ``t`` are the analog sample times (s) of the stance (the longest run of Fz above
+    :data:`STANCE_THRESHOLD_N`; Fz does not depend on the scatter). ``margin`` is relative to
+    the braking impulse; plate noise changes the minima by ~0.1 %, so a clear margin makes the
+    end of net braking (contract §6 impulses) the same for the truth and for any analysis.
     """
-    fz_grid = stance_force(t_grid, np.zeros_like(t_grid), np.ones_like(t_grid), stance=spec)[1]
-    i0, i1 = longest_run_above(fz_grid, STANCE_THRESHOLD_N)
-    t = t_grid[i0 : i1 + 1]
     y = sol(np.clip(t, spec.t_td, spec.t_to))
     fx = stance_force(t, y[0], y[1], stance=spec)[0]
     cum = np.concatenate([[0.0], np.cumsum((fx[1:] + fx[:-1]) / 2)])
