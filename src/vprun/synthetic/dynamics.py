@@ -4,10 +4,12 @@ During a stance the vertical GRF follows a prescribed shape plus an impact
 transient; the horizontal GRF makes the force point from the CoP to the
 virtual point VP = CoM + (vp_x, vp_z) (gravity-aligned frame), rotated by a
 smooth scatter angle delta(s). The CoM obeys m a = GRF + m g, integrated with
-scipy's LSODA with that (state-dependent) force: a compiled right-hand side through a lean
-driver (:func:`simulate_stance`; the driver is :mod:`vprun.synthetic.lsoda`), which gives the
-same bits as the plain-Python right-hand side through :func:`scipy.integrate.solve_ivp` (kept as
-the reference). Flight is ballistic (closed form).
+DOP853 (rtol 1e-9, atol 1e-11) with that (state-dependent) force, segment by segment between
+the points where the force is not smooth (:func:`stance_nodes`): a compiled right-hand side
+through a compiled integrator (:func:`simulate_stance`; the integrator is
+:mod:`vprun.synthetic.dop853`), which takes the steps of the plain-Python right-hand side
+through :func:`scipy.integrate.solve_ivp` (kept as the reference). Flight is ballistic
+(closed form).
 
 The scatter is shaped so that the least-squares VP of the scattered lines of
 the 90 % fit window is exactly the model VP (:func:`shape_scatter`): random
@@ -16,11 +18,11 @@ angular scatter alone moves the least-squares point by centimetres.
 Frames: lab x forward, z up; the lines are expressed relative to the CoM.
 Units: SI.
 
-Why this size (about 485 lines): one job, the stance dynamics, and its force law is written
+Why this size (about 510 lines): one job, the stance dynamics, and its force law is written
 twice on purpose: compiled (:func:`_stance_rhs`, numba) and in plain Python
 (:func:`stance_rhs_python`, the reference); the two must give the same bits, so they stay side
-by side with the :class:`StanceSpec` they read. The LSODA driver lives in
-:mod:`vprun.synthetic.lsoda`.
+by side with the :class:`StanceSpec` they read. The integrator lives in
+:mod:`vprun.synthetic.dop853`.
 """
 
 from __future__ import annotations
@@ -341,7 +343,7 @@ def _stance_rhs(t, y, p, b, w, square):
         direction = imp_angle + imp_swing * math.sin(2.0 * _PI * tp / tau)
         fx += bump * math.sin(direction)
         fz += bump * math.cos(direction)
-    # a tuple, not an array: numba boxes a returned array far more slowly (LSODA takes either)
+    # a tuple, not an array: no allocation per evaluation
     return y[2], y[3], fx / m, fz / m - G
 
 
