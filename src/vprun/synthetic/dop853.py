@@ -43,11 +43,12 @@ E3_WEIGHT = 0.01
 
 _A = np.ascontiguousarray(_dop.A, dtype=np.float64)  # (16, 16): main rows 0-11, extra 13-15
 _C = np.ascontiguousarray(_dop.C, dtype=np.float64)
-_B = np.ascontiguousarray(_dop.B, dtype=np.float64)
 _E3 = np.ascontiguousarray(_dop.E3, dtype=np.float64)
 _E5 = np.ascontiguousarray(_dop.E5, dtype=np.float64)
 _D = np.ascontiguousarray(_dop.D, dtype=np.float64)
-_COEFFICIENTS = (_A, _C, _B, _E5, _E3, _D)
+_COEFFICIENTS = (_A, _C, _E5, _E3, _D)
+#: Steps the integrator has room for at first (a stance takes 20-60); doubled when short.
+_FIRST_CAPACITY = 256
 
 
 @njit(cache=True)
@@ -57,19 +58,35 @@ def _stage(t, y, p, b, w, square, out):
 
 
 @njit(cache=True)
-def _integrate(t_nodes, y0, rtol, atol, p, b, w, square, A, C, B, E5, E3, D):
+def _stages(s0, s1, t, y, h, K, tmp, A, C, p, b, w, square):
+    """Runge-Kutta stages ``s0 .. s1 - 1`` of a step ``h`` from (t, y): fills ``K[s]``.
+
+    ``tmp`` ends as the last stage's state (the step's result for the stage with ``A[s] = B``).
+    """
+    for s in range(s0, s1):
+        for i in range(N_STATE):
+            acc = 0.0
+            for j in range(s):
+                acc += K[j, i] * A[s, j]
+            tmp[i] = y[i] + acc * h
+        _stage(t + C[s] * h, tmp, p, b, w, square, K[s])
+
+
+@njit(cache=True)
+def _integrate(t_nodes, y0, rtol, atol, p, b, w, square, cap, A, C, E5, E3, D):
     """DOP853 across the segments ``t_nodes``: node times, node states, extension coefficients.
 
     Each segment [t_nodes[k], t_nodes[k + 1]] is integrated as ``solve_ivp`` integrates an
-    interval (a fresh initial step), from the state the previous one ended with. Returns ``(ts, ys, F, n_rhs)`` with ``ts`` (n + 1,), ``ys`` (n + 1, 4), ``F``
-    (n, 7, 4) (``scipy ... Dop853DenseOutput.F`` of each step) and the number of
-    right-hand-side evaluations; ``n = -1`` steps if the step size fell below scipy's minimum.
+    interval (a fresh initial step), from the state the previous one ended with. Returns
+    ``(ts, ys, F, n_rhs)``: ``ts`` (n + 1,), ``ys`` (n + 1, 4), ``F`` (n, 7, 4) (the
+    ``scipy ... Dop853DenseOutput.F`` of each step) and the number of right-hand-side
+    evaluations, or ``n_rhs = -1`` if the step size fell below scipy's minimum and ``-2`` if
+    more than ``cap`` steps were needed. ``A, C, E5, E3, D``: :data:`_COEFFICIENTS`.
     """
     K = np.empty((N_STAGES_EXTENDED, N_STATE))
     tmp = np.empty(N_STATE)
     y = y0.copy()
     y_new = np.empty(N_STATE)
-    cap = 64
     ts = np.empty(cap)
     ys = np.empty((cap, N_STATE))
     F = np.empty((cap, INTERPOLATOR_POWER, N_STATE))
@@ -89,8 +106,10 @@ def _integrate(t_nodes, y0, rtol, atol, p, b, w, square, A, C, B, E5, E3, D):
         d1 = 0.0
         for i in range(N_STATE):
             sc = atol + abs(y[i]) * rtol
-            d0 += (y[i] / sc) ** 2
-            d1 += (K[0, i] / sc) ** 2
+            q0 = y[i] / sc
+            q1 = K[0, i] / sc
+            d0 += q0 * q0  # products, not ** 2: numba compiles an integer power routine
+            d1 += q1 * q1
         d0 = math.sqrt(d0) / math.sqrt(N_STATE)
         d1 = math.sqrt(d1) / math.sqrt(N_STATE)
         h0 = 1e-6 if (d0 < 1e-5 or d1 < 1e-5) else 0.01 * d0 / d1
@@ -102,7 +121,8 @@ def _integrate(t_nodes, y0, rtol, atol, p, b, w, square, A, C, B, E5, E3, D):
         d2 = 0.0
         for i in range(N_STATE):
             sc = atol + abs(y[i]) * rtol
-            d2 += ((K[1, i] - K[0, i]) / sc) ** 2
+            q2 = (K[1, i] - K[0, i]) / sc
+            d2 += q2 * q2
         d2 = math.sqrt(d2) / math.sqrt(N_STATE) / h0
         if d1 <= 1e-15 and d2 <= 1e-15:
             h1 = max(1e-6, h0 * 1e-3)
@@ -124,19 +144,8 @@ def _integrate(t_nodes, y0, rtol, atol, p, b, w, square, A, C, B, E5, E3, D):
                     t_new = t1
                 h = t_new - t
                 h_abs = abs(h)
-                for s in range(1, N_STAGES):
-                    for i in range(N_STATE):
-                        acc = 0.0
-                        for j in range(s):
-                            acc += K[j, i] * A[s, j]
-                        tmp[i] = y[i] + acc * h
-                    _stage(t + C[s] * h, tmp, p, b, w, square, K[s])
-                for i in range(N_STATE):
-                    acc = 0.0
-                    for j in range(N_STAGES):
-                        acc += K[j, i] * B[j]
-                    y_new[i] = y[i] + h * acc
-                _stage(t + h, y_new, p, b, w, square, K[N_STAGES])
+                # stages 1-11, then stage 12 = the step's result (A[12, :12] = B, C[12] = 1)
+                _stages(1, N_STAGES + 1, t, y, h, K, y_new, A, C, p, b, w, square)
                 n_rhs += N_STAGES
                 e5 = 0.0
                 e3 = 0.0
@@ -147,8 +156,10 @@ def _integrate(t_nodes, y0, rtol, atol, p, b, w, square, A, C, B, E5, E3, D):
                     for j in range(N_STAGES + 1):
                         a5 += K[j, i] * E5[j]
                         a3 += K[j, i] * E3[j]
-                    e5 += (a5 / sc) ** 2
-                    e3 += (a3 / sc) ** 2
+                    a5 /= sc
+                    a3 /= sc
+                    e5 += a5 * a5
+                    e3 += a3 * a3
                 if e5 == 0.0 and e3 == 0.0:
                     err = 0.0
                 else:
@@ -165,28 +176,10 @@ def _integrate(t_nodes, y0, rtol, atol, p, b, w, square, A, C, B, E5, E3, D):
                 h_abs *= max(MIN_FACTOR, SAFETY * err**ERROR_EXPONENT)
                 rejected = True
             # --- continuous extension of the accepted step (Dop853DenseOutput)
-            for s in range(N_STAGES + 1, N_STAGES_EXTENDED):
-                for i in range(N_STATE):
-                    acc = 0.0
-                    for j in range(s):
-                        acc += K[j, i] * A[s, j]
-                    tmp[i] = y[i] + acc * h
-                _stage(t + C[s] * h, tmp, p, b, w, square, K[s])
+            _stages(N_STAGES + 1, N_STAGES_EXTENDED, t, y, h, K, tmp, A, C, p, b, w, square)
             n_rhs += N_STAGES_EXTENDED - N_STAGES - 1
             if n + 1 >= cap:
-                cap *= 2
-                ts2 = np.empty(cap)
-                ys2 = np.empty((cap, N_STATE))
-                F2 = np.empty((cap, INTERPOLATOR_POWER, N_STATE))
-                # element by element: numba's slice assignment takes seconds to compile
-                for m in range(n + 1):
-                    ts2[m] = ts[m]
-                    for i in range(N_STATE):
-                        ys2[m, i] = ys[m, i]
-                        if m < n:
-                            for r in range(INTERPOLATOR_POWER):
-                                F2[m, r, i] = F[m, r, i]
-                ts, ys, F = ts2, ys2, F2
+                return ts[:1], ys[:1], F[:0], -2
             for i in range(N_STATE):
                 dy = y_new[i] - y[i]
                 F[n, 0, i] = dy
@@ -280,14 +273,16 @@ def stance_dop853(t_nodes, y0, /, *, rtol: float, atol: float, args) -> StanceSo
     args : tuple
         ``(p, b, w, square)`` of the right-hand side.
     """
-    ts, ys, coefficients, n_rhs = _integrate(
-        np.array(t_nodes, dtype=np.float64),
-        np.array(y0, dtype=np.float64),
-        float(rtol),
-        float(atol),
-        *args,
-        *_COEFFICIENTS,
-    )
+    t_nodes = np.array(t_nodes, dtype=np.float64)
+    y0 = np.array(y0, dtype=np.float64)
+    capacity = _FIRST_CAPACITY
+    while True:
+        ts, ys, coefficients, n_rhs = _integrate(
+            t_nodes, y0, float(rtol), float(atol), *args, capacity, *_COEFFICIENTS
+        )
+        if n_rhs != -2:
+            break
+        capacity *= 2  # more steps than room for them: again with twice the room
     if n_rhs < 0:  # pragma: no cover - smooth problem
         raise RuntimeError("stance integration failed: step size below scipy's minimum")
     return StanceSolution(ts, ys, coefficients, n_rhs)
