@@ -506,6 +506,18 @@ def test_stance_integration_is_as_accurate_as_the_lsoda_it_replaced(scatter):
     assert worst(fast) <= worst(lsoda), (worst(fast), worst(lsoda))
 
 
+def test_a_stance_longer_than_the_room_for_its_steps_is_integrated_again_with_more(monkeypatch):
+    import vprun.synthetic.dop853 as dop853
+
+    want = simulate_stance([0.0, 1.0, 5.0, -0.8], stance=SCATTERED)
+    monkeypatch.setattr(dop853, "_FIRST_CAPACITY", 2)
+    got = simulate_stance([0.0, 1.0, 5.0, -0.8], stance=SCATTERED)
+    assert want.ts.size > 8  # room doubled at least twice
+    assert np.array_equal(got.ts, want.ts) and got.n_rhs == want.n_rhs
+    t = np.linspace(SCATTERED.t_td, SCATTERED.t_to, 101)
+    assert np.array_equal(got(t), want(t))
+
+
 def test_stance_nodes_cut_at_the_kinks_of_the_force():
     from vprun.synthetic.dynamics import SCATTER_NOTCH, SCATTER_TAPER, stance_nodes
 

@@ -24,7 +24,7 @@ import numpy as np
 from numba import njit
 from scipy.integrate._ivp import dop853_coefficients as _dop
 
-from vprun.synthetic.dynamics import StanceSpec, _stance_rhs
+from vprun.synthetic.dynamics import StanceSpec, _stance_rhs, simulate_stance
 
 __all__ = ["StanceSolution", "compile_kernels", "stance_dop853"]
 
@@ -53,6 +53,7 @@ _FIRST_CAPACITY = 256
 
 @njit(cache=True)
 def _stage(t, y, p, b, w, square, out):
+    """``out[:] = _stance_rhs(t, y, p, b, w, square)`` (element by element)."""
     f = _stance_rhs(t, y, p, b, w, square)
     out[0], out[1], out[2], out[3] = f[0], f[1], f[2], f[3]
 
@@ -267,7 +268,7 @@ def stance_dop853(t_nodes, y0, /, *, rtol: float, atol: float, args) -> StanceSo
         Start of the stance, the times where the right-hand side is not smooth, end of the
         stance (s), increasing: each of the k segments is integrated on its own.
     y0 : array_like, shape (4,)
-        (x, z, vx, vz) at ``t0`` (m, m/s).
+        (x, z, vx, vz) at ``t_nodes[0]`` (m, m/s).
     rtol, atol : float
         Tolerances of scipy's DOP853 error norm.
     args : tuple
@@ -293,8 +294,6 @@ def compile_kernels() -> None:
 
     Worker processes forked afterwards inherit the compiled code instead of compiling it again.
     """
-    from vprun.synthetic.dynamics import simulate_stance
-
     stance = StanceSpec(
         t_td=0.0,
         duration=0.01,
