@@ -23,10 +23,12 @@ import tempfile
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import pandas as pd
-import xarray as xr
+
+if TYPE_CHECKING:  # xarray on first use (0.3 CPU-s): jobs that write only tables skip it
+    import xarray as xr
 
 __all__ = [
     "CF_CONVENTIONS",
@@ -204,6 +206,8 @@ def join_components(
     missing = [f"{name}_{c}" for c in components if f"{name}_{c}" not in ds]
     if missing:
         raise KeyError(f"join_components({name!r}): the dataset has no variable(s) {missing}")
+    import xarray as xr
+
     parts = [ds[f"{name}_{c}"] for c in components]
     return xr.concat(parts, dim=dim).assign_coords({dim: list(components)}).transpose(..., dim)
 

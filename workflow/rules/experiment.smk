@@ -59,7 +59,8 @@ register_targets(per_subject("results/exp/preprocessed/{subject}.nc"))
 # Stage: virtual_point (experimental half). VP of the 100 % and 90 % fit windows, R^2,
 # impulses and gait timing for every stance of every subject, then the tidy
 # tables of results/exp/. One job for all subjects: the per-subject work is
-# ~0.3 s, far less than the start-up of a job. Params: only
+# ~0.1 s, far less than the start-up of a job; `threads` forked workers share the subjects.
+# Params: only
 # analysis.drop_fraction and analysis.r2_instants, so changing one of them
 # reruns this stage and what follows, not the preprocessing.
 
@@ -86,6 +87,10 @@ rule exp_virtual_point:
     priority: 10
     conda:
         CONDA_ENV
+    # the subjects are shared among this many forked workers (the tables do not depend on it);
+    # one per subject, at most 4, two for figshare (subjects known after the download);
+    # Snakemake lowers it to --cores
+    threads: max(1, min(4, len(SUBJECTS))) if SUBJECTS else 2
     params:
         analysis={k: config["analysis"][k] for k in ("drop_fraction", "r2_instants")},
     script:

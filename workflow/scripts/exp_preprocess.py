@@ -7,13 +7,13 @@ them, each writing its subjects' outputs and log.
 
 import contextlib
 import logging
-import multiprocessing
 from pathlib import Path
 
 import pandas as pd
 
 from vprun.experiment.subject import preprocess_subject
 from vprun.experiment.trial import PreprocessSettings
+from vprun.experiment.workers import map_in_order
 from vprun.io.c3d import read_trial
 from vprun.io.lab import lab_profile_for
 from vprun.logs import script_logging
@@ -85,10 +85,5 @@ def preprocess_one(k: int) -> None:
         write_csv(excluded, excluded_files[k])
 
 
-if len(subjects) > 1 and snakemake.threads > 1:
-    # fork: the workers inherit the imports; each subject's outputs depend on that subject only
-    with multiprocessing.get_context("fork").Pool(min(snakemake.threads, len(subjects))) as pool:
-        pool.map(preprocess_one, range(len(subjects)), chunksize=1)
-else:
-    for k in range(len(subjects)):
-        preprocess_one(k)
+# forked workers inherit the imports; each subject's outputs depend on that subject only
+map_in_order(preprocess_one, len(subjects), workers=snakemake.threads)

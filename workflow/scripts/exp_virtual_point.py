@@ -4,11 +4,11 @@ import logging
 from pathlib import Path
 
 import pandas as pd
-import xarray as xr
 
 from vprun.experiment.aggregate import check_usable_trials, concat_tables, trial_counts
 from vprun.experiment.stance_analysis import AnalysisSettings
-from vprun.experiment.subject import EXCLUSION_COLUMNS, VP_COLUMNS, analyse_subject
+from vprun.experiment.subject import EXCLUSION_COLUMNS, VP_COLUMNS
+from vprun.experiment.subject_analysis import analyse_files
 from vprun.logs import script_logging
 from vprun.outputs import write_csv
 
@@ -19,23 +19,23 @@ with script_logging(snakemake.log[0]):
     # Per-subject tables, by subject (none are declared for figshare, whose subjects are known
     # only after the download).
     by_subject = {Path(p).stem: k for k, p in enumerate(out.subject_stances)}
-    stances, vp, gait = [], [], []
+    # The subjects are shared among `threads` forked workers; the results come back in the
+    # order of the inputs, so every table is the same whatever the number of workers.
     # Containment: a trial whose analysis raises becomes a row of excluded_trials.csv (beside the
     # preprocessing exclusions), never a failed job.
-    analysis_excluded = []
-    for nc in snakemake.input.nc:
-        with xr.open_dataset(nc) as ds:
-            ds = ds.load()
-        st, v, g = analyse_subject(ds, settings=settings, excluded=analysis_excluded)
-        log.info("%s: %d stances", ds.attrs.get("subject", nc), len(st))
+    results = analyse_files(snakemake.input.nc, settings=settings, workers=snakemake.threads)
+    stances, vp, gait, analysis_excluded = [], [], [], []
+    for nc, res in zip(snakemake.input.nc, results, strict=True):
+        log.info("%s: %d stances", res.subject, len(res.stances))
         k = by_subject.get(Path(nc).stem)
         if k is not None:
-            write_csv(st, out.subject_stances[k])
-            write_csv(v, out.subject_vp[k])
-            write_csv(g, out.subject_gait[k])
-        stances.append(st)
-        vp.append(v)
-        gait.append(g)
+            write_csv(res.stances, out.subject_stances[k])
+            write_csv(res.vp, out.subject_vp[k])
+            write_csv(res.gait, out.subject_gait[k])
+        stances.append(res.stances)
+        vp.append(res.vp)
+        gait.append(res.gait)
+        analysis_excluded += res.excluded
     excluded = concat_tables(
         [
             pd.read_csv(

@@ -4,10 +4,13 @@ from __future__ import annotations
 
 import re
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pandas as pd
-import xarray as xr
+
+if TYPE_CHECKING:  # annotations only: the Table 1 job joins tables and needs no xarray
+    import xarray as xr
 
 __all__ = [
     "concat_tables",

@@ -12,8 +12,6 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
-from scipy.interpolate import CubicSpline
-from scipy.signal import butter, sosfiltfilt
 
 from vprun.experiment.errors import TrialUnusableError
 
@@ -22,6 +20,10 @@ __all__ = ["low_pass", "true_runs", "fill_gaps", "GapFill"]
 
 @lru_cache(maxsize=32)
 def _butter_sos(order: int, cutoff_hz: float, sampling_rate_hz: float) -> np.ndarray:
+    # scipy.signal on first use (1 CPU-s to import): the analysis and figure jobs import this
+    # module through the plausibility checks but filter nothing
+    from scipy.signal import butter
+
     return butter(order, cutoff_hz, btype="low", fs=sampling_rate_hz, output="sos")
 
 
@@ -61,6 +63,8 @@ def low_pass(
         raise ValueError("low_pass needs a finite signal; fill gaps first")
     # a copy of the cached coefficients: sosfiltfilt needs a writable buffer
     sos = _butter_sos(int(order), float(cutoff_hz), float(sampling_rate_hz)).copy()
+    from scipy.signal import sosfiltfilt
+
     return sosfiltfilt(sos, arr, axis=axis)
 
 
@@ -136,6 +140,8 @@ def fill_gaps(x, /, *, max_gap: int, names=None) -> GapFill:
         good = ~bad
         if good.sum() < 2:
             raise TrialUnusableError(f"marker gap too long: {label} has fewer than 2 valid frames")
+        from scipy.interpolate import CubicSpline
+
         interp = CubicSpline(t[good], row[good], extrapolate=True)
         row[bad] = interp(t[bad])
         n_filled += int(bad.sum())

@@ -11,8 +11,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from vprun.constants import FIT_WINDOWS
+from vprun.constants import GRAVITY_M_PER_S2 as GRAVITY
 from vprun.experiment.impulses import impulse_scale, stance_impulses
-from vprun.experiment.trial import GRAVITY, StepSeries
+from vprun.experiment.trial_types import StepSeries
 from vprun.experiment.virtual_point import grf_angle, line_distances, vp_angle, vp_least_squares
 
 __all__ = ["AnalysisSettings", "FIT_WINDOWS", "fit_window", "stance_vp", "stance_quantities"]

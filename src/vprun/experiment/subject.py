@@ -43,6 +43,7 @@ __all__ = [
     "preprocess_subject",
     "pack_subject",
     "trial_steps",
+    "dataset_values",
     "open_preprocessed",
     "present_trials",
 ]
@@ -484,20 +485,40 @@ def open_preprocessed(path, /) -> xr.Dataset:
         return ds.load()
 
 
-def trial_steps(ds: xr.Dataset, /, *, condition: str, trial: int) -> list[StepSeries]:
-    """Rebuild the two :class:`StepSeries` of one trial (by condition and trial number)."""
+def dataset_values(ds: xr.Dataset, /) -> dict[str, np.ndarray]:
+    """Every variable and coordinate of a subject dataset as a numpy array, by name.
+
+    One look-up per variable: ``ds[name]`` builds a new ``DataArray`` each time (about 0.1 ms),
+    which the per-trial readers below would otherwise pay some 50 times per trial.
+    """
+    return {str(name): var.values for name, var in ds.variables.items()}
+
+
+def trial_steps(
+    ds: xr.Dataset,
+    /,
+    *,
+    condition: str,
+    trial: int,
+    values: dict[str, np.ndarray] | None = None,
+) -> list[StepSeries]:
+    """Rebuild the two :class:`StepSeries` of one trial (by condition and trial number).
+
+    ``values``: :func:`dataset_values` of ``ds``, when the caller reads many trials of it.
+    """
     i, t = trial_slot(ds, condition, trial)
+    v = dataset_values(ds) if values is None else values
     out = []
-    for j, step in enumerate(ds["step"].values):
-        n = int(ds["n_samples"].values[i, t, j])
-        kw = {k: ds[f"raw_{k}"].values[i, t, j, :n] for k in _RAW_META}
+    for j, step in enumerate(v["step"]):
+        n = int(v["n_samples"][i, t, j])
+        kw = {k: v[f"raw_{k}"][i, t, j, :n] for k in _RAW_META}
         out.append(
             StepSeries(
                 step=int(step),
-                plate_surface_z_m=float(ds["plate_surface_z_m"].values[i, t, j]),
-                stance_leg=str(ds["stance_leg"].values[i, t, j]),
-                stance_leg_length_m=float(ds["stance_leg_length_m"].values[i, t, j]),
-                normalised={k: ds[f"norm_{k}"].values[i, t, j] for k in _NORMALISED_META},
+                plate_surface_z_m=float(v["plate_surface_z_m"][i, t, j]),
+                stance_leg=str(v["stance_leg"][i, t, j]),
+                stance_leg_length_m=float(v["stance_leg_length_m"][i, t, j]),
+                normalised={k: v[f"norm_{k}"][i, t, j] for k in _NORMALISED_META},
                 **kw,
             )
         )

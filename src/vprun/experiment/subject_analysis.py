@@ -7,6 +7,9 @@ per-condition VP/R^2 table and per-condition medians. Importable from
 from __future__ import annotations
 
 import logging
+from collections.abc import Sequence
+from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 import pandas as pd
@@ -25,6 +28,7 @@ from vprun.experiment.subject import (
     NO_VP_CONDITIONS,
     VP_COLUMNS,
     VP_CONDITIONS,
+    dataset_values,
     present_trials,
     trial_slot,
     trial_steps,
@@ -33,8 +37,9 @@ from vprun.experiment.trial import (
     STEPS,
 )
 from vprun.experiment.virtual_point import r_squared
+from vprun.experiment.workers import map_in_order
 
-__all__ = ["analyse_subject", "TRIAL_RECORD_COLUMNS"]
+__all__ = ["analyse_subject", "analyse_files", "SubjectAnalysis", "TRIAL_RECORD_COLUMNS"]
 
 log = logging.getLogger("vprun")
 
@@ -75,6 +80,7 @@ def analyse_subject(
         ``GAIT_VARIABLES`` and ``n_trials``.
     """
     subject = str(ds.attrs.get("subject", ""))
+    values = dataset_values(ds)  # numpy arrays: one xarray look-up per variable, not per trial
     rows = []
     angles: dict[tuple, list] = {}
     for cond, trial in present_trials(ds):
@@ -83,10 +89,10 @@ def analyse_subject(
             "subject": subject,
             "condition": cond,
             "trial": trial,
-            "file": str(ds["source_file"].values[i, t]),
+            "file": str(values["source_file"][i, t]),
         }
         try:
-            trial_rows, trial_angles = _analyse_trial(ds, (i, t), meta, settings)
+            trial_rows, trial_angles = _analyse_trial(ds, values, (i, t), meta, settings)
         except Exception as exc:  # noqa: BLE001 - containment: one trial never stops the job
             if excluded is None:
                 raise
@@ -108,15 +114,51 @@ def analyse_subject(
     return stances, vp, gait
 
 
-def _analyse_trial(ds: xr.Dataset, slot: tuple[int, int], meta: dict, settings: AnalysisSettings):
+class SubjectAnalysis(NamedTuple):
+    """What :func:`analyse_files` returns for one preprocessed file."""
+
+    #: ``subject`` attribute of the dataset (the file's name without suffix when it has none)
+    subject: str
+    stances: pd.DataFrame
+    vp: pd.DataFrame
+    gait: pd.DataFrame
+    #: trials whose analysis raised (``EXCLUSION_COLUMNS`` records), see :func:`analyse_subject`
+    excluded: list[dict]
+
+
+def analyse_files(
+    paths: Sequence[str], /, *, settings: AnalysisSettings, workers: int = 1
+) -> list[SubjectAnalysis]:
+    """:func:`analyse_subject` of every ``results/exp/preprocessed/{subject}.nc`` file, with containment.
+
+    The files are shared among ``workers`` forked processes; each file's analysis depends on
+    that file only and the results come back in the order of ``paths``, so they are the same
+    whatever the number of workers.
+    """
+    paths = [str(p) for p in paths]
+
+    def one(k: int) -> SubjectAnalysis:
+        with xr.open_dataset(paths[k]) as ds:
+            ds = ds.load()
+        excluded: list[dict] = []
+        stances, vp, gait = analyse_subject(ds, settings=settings, excluded=excluded)
+        name = str(ds.attrs.get("subject", "")) or Path(paths[k]).stem
+        return SubjectAnalysis(name, stances, vp, gait, excluded)
+
+    return map_in_order(one, len(paths), workers=workers)
+
+
+def _analyse_trial(
+    ds: xr.Dataset, values: dict, slot: tuple[int, int], meta: dict, settings: AnalysisSettings
+):
     """The stance rows of the trial at ``slot`` (condition index, trial index) and its
-    ((condition, step, fit window), angles) pairs."""
+    ((condition, step, fit window), angles) pairs; ``values`` is ``dataset_values(ds)``."""
     i, t = slot
     cond = meta["condition"]
-    steps = trial_steps(ds, condition=cond, trial=meta["trial"])
-    base = meta | _trial_record(ds, i, t)
-    mass = float(ds["mass_kg"].values[i, t])
-    leg = float(ds["leg_length_m"].values[i, t])
+    steps = trial_steps(ds, condition=cond, trial=meta["trial"], values=values)
+    base = meta | _trial_record(values, i, t)
+    mass = float(values["mass_kg"][i, t])
+    leg = float(values["leg_length_m"][i, t])
     speed = float(np.mean(np.concatenate([s.com_vx_m_per_s for s in steps])))
     td = {s.step: s.touchdown_s for s in steps}
     rows, angles = [], []
@@ -162,16 +204,17 @@ TRIAL_RECORD_COLUMNS = [
 ]
 
 
-def _trial_record(ds: xr.Dataset, i: int, t: int) -> dict:
-    """The per-trial record (``TRIAL_RECORD_COLUMNS``) of the trial at slot ``(i, t)``; NaN where a dataset lacks it."""
+def _trial_record(values: dict, i: int, t: int) -> dict:
+    """The per-trial record (``TRIAL_RECORD_COLUMNS``) of the trial at slot ``(i, t)``; NaN where a
+    dataset lacks it. ``values``: :func:`dataset_values` of the subject dataset."""
     rec = dict.fromkeys(TRIAL_RECORD_COLUMNS, np.nan)
-    if "grf_sign" in ds:
-        for j, step in enumerate(ds["step"].values):
+    if "grf_sign" in values:
+        for j, step in enumerate(values["step"]):
             plate = next(p for p, st in STEPS.items() if st == int(step))
-            rec[f"grf_sign_plate{plate}"] = int(ds["grf_sign"].values[i, t, j])
+            rec[f"grf_sign_plate{plate}"] = int(values["grf_sign"][i, t, j])
     for name in ("mirrored", "marker_cutoff_hz", "force_cutoff_hz"):
-        if name in ds:
-            value = ds[name].values[i, t]
+        if name in values:
+            value = values[name][i, t]
             rec[name] = int(value) if name == "mirrored" else float(value)
     return rec
 

@@ -14,7 +14,6 @@ import inspect
 
 import numpy as np
 import xarray as xr
-from scipy.interpolate import CubicSpline
 
 from vprun import constants
 from vprun.experiment.errors import TrialUnusableError
@@ -275,6 +274,8 @@ def preprocess_trial(
         markers_unf, sampling_rate_hz=fs_point, cutoff_hz=marker_cutoff, order=s.filter_order
     )
     com = winter_com(markers)
+    from scipy.interpolate import CubicSpline  # on first use: jobs that only read series skip it
+
     com_spline = CubicSpline(t_point, com, axis=1)
     com_vel_spline = com_spline.derivative()
     gamma = trunk_angle(markers[MARKER_INDEX["L5"]], markers[MARKER_INDEX["C7"]])
