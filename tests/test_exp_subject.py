@@ -205,6 +205,42 @@ def test_figures_render(processed, tmp_path):
 # --- containment of the per-stance analysis (issue 13) -------------------------------------------
 
 
+def test_analysing_files_in_workers_gives_the_same_tables_as_one_by_one(processed, tmp_path):
+    """analyse_files shares the subjects among forked workers: the tables, written as the job
+    writes them, are byte-identical to the one-by-one analysis, in the order of the files."""
+    from vprun.experiment.subject_analysis import analyse_files
+    from vprun.outputs import write_csv
+
+    _, back, _ = processed
+    paths = []
+    for k, subject in enumerate(("S03", "S01", "S02")):
+        ds = back.copy(deep=True)
+        ds.attrs["subject"] = subject
+        # a different subject: its CoP shifted by k cm, so that a mix-up of subjects shows
+        ds["raw_cop_rel_x_m"] = ds["raw_cop_rel_x_m"] + 0.01 * k
+        paths.append(tmp_path / f"{subject}.nc")
+        write_netcdf(ds, paths[-1])
+    settings = AnalysisSettings()
+    serial = analyse_files(paths, settings=settings, workers=1)
+    parallel = analyse_files(paths, settings=settings, workers=2)
+    assert [r.subject for r in serial] == [r.subject for r in parallel] == ["S03", "S01", "S02"]
+    assert len({float(r.vp["vp_x_m"].iloc[0]) for r in serial}) == 3
+    for one, two in zip(serial, parallel, strict=True):
+        assert one.excluded == two.excluded == []
+        for name in ("stances", "vp", "gait"):
+            a, b = (
+                tmp_path / f"a_{one.subject}_{name}.csv",
+                tmp_path / f"b_{one.subject}_{name}.csv",
+            )
+            write_csv(getattr(one, name), a)
+            write_csv(getattr(two, name), b)
+            assert a.read_bytes() == b.read_bytes(), (one.subject, name)
+    # the same as analyse_subject of each dataset itself
+    with xr.open_dataset(paths[1]) as ds:
+        stances, _, _ = analyse_subject(ds.load(), settings=settings)
+    pd.testing.assert_frame_equal(stances, serial[1].stances, check_exact=True)
+
+
 def _broken_copy(back: xr.Dataset, path) -> tuple[xr.Dataset, int]:
     """A preprocessed file in which one V10 trial's step-0 stance has no samples (n_samples 0).
 
@@ -284,6 +320,7 @@ def _run_virtual_point_job(results: Path, sheet_rows: pd.DataFrame, pre_excluded
         ),
         params=SimpleNamespace(analysis={"drop_fraction": 0.1, "r2_instants": 100}),
         log=[str(results.parent / "logs" / "virtual_point.log")],
+        threads=2,
     )
     script = Path(__file__).resolve().parents[1] / "workflow/scripts/exp_virtual_point.py"
     runpy.run_path(str(script), init_globals={"snakemake": snakemake}, run_name="__main__")
