@@ -8,7 +8,10 @@ It reruns every experiment rule (preprocessing per subject, per-stance analysis,
 aggregation, statistics, Table 1 and the three figures) with ``--forcerun`` and
 writes the wall time, the CPU time of Snakemake and all its jobs, the number of
 jobs and the 1-minute load average before and after to
-``results/benchmarks/experiment.json``. The default config's synthetic dataset
+``results/benchmarks/experiment.json``, with where the time went: per job its rule, start and
+end (s after the benchmark's start), wall and CPU (its own and its forked workers'), and the CPU
+of the Snakemake process itself (``benchmarks/jobcpu/sitecustomize.py`` on ``PYTHONPATH``
+records every Python process at exit). The default config's synthetic dataset
 has 500 trials (10 subjects, ``synthetic.scale: paper``). It refuses to run
 when anything other than experiment rules would be scheduled (the data would be
 regenerated and timed too). On a shared machine the wall time grows with the
@@ -25,6 +28,7 @@ import re
 import resource
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -51,13 +55,50 @@ EXP_RULES = [
 ]
 
 
-def _snakemake(args, *, check=True):
+JOB_CPU_HOOK = Path(__file__).resolve().parent / "jobcpu"
+
+
+def _snakemake(args, *, check=True, cpu_log: Path | None = None):
     env = dict(
         os.environ, PATH=f"{Path(sys.executable).parent}{os.pathsep}{os.environ.get('PATH', '')}"
     )
+    if cpu_log is not None:
+        env["PYTHONPATH"] = os.pathsep.join(
+            [str(JOB_CPU_HOOK), *filter(None, [os.environ.get("PYTHONPATH")])]
+        )
+        env["VPRUN_JOB_CPU_LOG"] = str(cpu_log)
     return subprocess.run(
         [SNAKEMAKE, *args], cwd=ROOT, env=env, capture_output=True, text=True, check=check
     )
+
+
+def _where_the_time_went(cpu_log: Path, epoch0: float):
+    """Per job (rule, start, end, wall, CPU with its workers) and the Snakemake process's own CPU."""
+    records = (
+        [json.loads(line) for line in cpu_log.read_text().splitlines() if line.strip()]
+        if cpu_log.exists()
+        else []
+    )
+    jobs, snakemake_cpu = [], None
+    for rec in records:
+        argv0 = Path(rec["argv"][0]).name if rec["argv"] else ""
+        if rec.get("rule"):
+            jobs.append(
+                {
+                    "rule": rec["rule"],
+                    "start_s": round(rec["start"] - epoch0, 2),
+                    "end_s": round(rec["end"] - epoch0, 2),
+                    "wall_s": round(rec["end"] - rec["start"], 2),
+                    "cpu_s": round(rec["cpu_s"] + rec.get("children_cpu_s", 0.0), 2),
+                }
+            )
+        elif argv0 == "snakemake":
+            # the Snakemake process (it waits for the jobs: its own CPU only); the longest-lived
+            # one if it started others
+            if snakemake_cpu is None or rec["end"] - rec["start"] > snakemake_cpu[0]:
+                snakemake_cpu = (rec["end"] - rec["start"], round(rec["cpu_s"], 2))
+    snakemake_cpu = None if snakemake_cpu is None else snakemake_cpu[1]
+    return sorted(jobs, key=lambda j: j["start_s"]), snakemake_cpu
 
 
 def main(argv=None) -> int:
@@ -101,11 +142,15 @@ def main(argv=None) -> int:
         )
         return 2
     load_before = os.getloadavg()[0]
+    cpu_log = Path(tempfile.mkdtemp(prefix="vprun-bench-exp-")) / "cpu.jsonl"
     cpu0 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    epoch0 = time.time()
     t0 = time.perf_counter()
-    run = _snakemake(common, check=False)
+    run = _snakemake(common, check=False, cpu_log=cpu_log)
     wall = time.perf_counter() - t0
     cpu1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    per_job, snakemake_cpu = _where_the_time_went(cpu_log, epoch0)
+    os.environ.get("VPRUN_BENCH_KEEP_LOG") or (cpu_log.unlink(missing_ok=True), cpu_log.parent.rmdir())
     # CPU seconds of snakemake and all its jobs: on a machine shared with other work the wall time
     # grows, this does not; cpu_s / cores bounds the wall time on an otherwise idle machine from below.
     cpu = (cpu1.ru_utime - cpu0.ru_utime) + (cpu1.ru_stime - cpu0.ru_stime)
@@ -126,6 +171,8 @@ def main(argv=None) -> int:
         "n_subjects": int(sheet["subject"].nunique()),
         "n_trials": int(len(sheet)),
         "cpu_ms_per_trial": round(1e3 * cpu / max(len(sheet), 1), 1),
+        "snakemake_process_cpu_s": snakemake_cpu,
+        "per_job": per_job,
         "python": platform.python_version(),
         "machine": platform.machine(),
         "cpu_count": os.cpu_count(),
@@ -136,7 +183,12 @@ def main(argv=None) -> int:
     from vprun.outputs import write_json
 
     write_json(record, out)
-    print(json.dumps(record, indent=2))
+    print(json.dumps({k: v for k, v in record.items() if k != "per_job"}, indent=2))
+    for job in per_job:
+        print(
+            f"{job['rule']:<26} {job['start_s']:6.2f} -> {job['end_s']:6.2f} s  "
+            f"wall {job['wall_s']:5.2f} s  cpu {job['cpu_s']:5.2f} s"
+        )
     return 0 if record["within_target"] else 3
 
 

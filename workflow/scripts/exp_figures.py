@@ -5,7 +5,6 @@ import logging
 from pathlib import Path
 
 import pandas as pd
-import xarray as xr
 
 from vprun.experiment.aggregate import mean_grf_curves
 from vprun.experiment.plots import (
@@ -28,6 +27,9 @@ def save(fig, name: str) -> None:
 with script_logging(snakemake.log[0]):
     log = logging.getLogger("vprun")
     figures = set(snakemake.params.figures)
+
+    if figures & {"grf_vectors", "grf_mean"}:
+        import xarray as xr  # only the figures that read the NetCDF files (0.3 CPU-s to import)
 
     if "grf_vectors" in figures:
         stances = pd.read_csv(

@@ -11,6 +11,11 @@ from pathlib import Path
 
 import pandas as pd
 
+# the filters and splines of preprocessing import scipy on first use: import it here, once,
+# before the workers fork (each would import it for itself, 1 CPU-s)
+import scipy.interpolate  # noqa: F401
+import scipy.signal  # noqa: F401
+
 from vprun.experiment.subject import preprocess_subject
 from vprun.experiment.trial import PreprocessSettings
 from vprun.experiment.workers import map_in_order

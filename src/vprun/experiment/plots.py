@@ -3,16 +3,18 @@
 from __future__ import annotations
 
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
-import pandas as pd
-import xarray as xr
 from matplotlib.colors import LinearSegmentedColormap
 
 from vprun.constants import GRAVITY_M_PER_S2
 from vprun.experiment.stance_analysis import AnalysisSettings, fit_window
-from vprun.experiment.subject import trial_steps
 from vprun.plotting import CONDITION_COLOURS, plt
+
+if TYPE_CHECKING:  # annotations only: the VP-by-condition figure reads a table, no NetCDF
+    import pandas as pd
+    import xarray as xr
 
 __all__ = [
     "representative_trial",
@@ -73,6 +75,9 @@ def plot_grf_vectors(
     scale_m_per_bw : float
         Arrow length per body weight (m).
     """
+    # the NetCDF layout module (and xarray) only for this figure
+    from vprun.experiment.subject import trial_steps
+
     fig, axes = plt.subplots(
         1, len(examples), figsize=(4.2 * len(examples), 5.0), sharey=True, squeeze=False
     )

@@ -55,6 +55,12 @@ GRAVITY = constants.GRAVITY_M_PER_S2  # m/s^2, docs/data-contract.md §2
 STEPS = dict(constants.PLATE_STEP)
 
 
+def _array(ds: xr.Dataset, name: str, dims: tuple[str, ...]) -> np.ndarray:
+    """``ds[name].transpose(*dims).values`` without building a DataArray (a view, no copy)."""
+    var = ds.variables[name]
+    return np.transpose(var.values, [var.dims.index(d) for d in dims])
+
+
 def reader_kwargs(reader, settings: PreprocessSettings) -> dict:
     """Keyword arguments to pass to ``reader``: ``grf_sign`` when the reader accepts it."""
     try:
@@ -85,10 +91,10 @@ def signed_grf(
     TrialUnusableError
         A plate without load (no sign), or a forced mode contradicted by the data.
     """
-    grf = ds["grf"].transpose("plate", "axis", "analog_time").values.astype(float)
-    plates = [int(p) for p in ds["plate"].values]
+    grf = _array(ds, "grf", ("plate", "axis", "analog_time")).astype(float)
+    plates = [int(p) for p in ds.variables["plate"].values]
     if "grf_sign" in ds:
-        reader_sign = np.asarray(ds["grf_sign"].values, dtype=float).reshape(-1)
+        reader_sign = np.asarray(ds.variables["grf_sign"].values, dtype=float).reshape(-1)
     else:
         reader_sign = -np.ones(len(plates))
     out, signs = np.empty_like(grf), []
@@ -139,17 +145,18 @@ def _plate_corners(ds: xr.Dataset) -> np.ndarray | None:
     for name in ("plate_corners", "corners"):
         if name in ds and {"plate", "axis"} <= set(ds[name].dims):
             other = [d for d in ds[name].dims if d not in ("plate", "axis")]
-            return ds[name].transpose("plate", "axis", *other).values.astype(float)
+            return _array(ds, name, ("plate", "axis", *other)).astype(float)
     return None
 
 
 def _free_moment_z(ds: xr.Dataset, n_plate: int, n_analog: int) -> np.ndarray:
     if "free_moment" not in ds:
         return np.full((n_plate, n_analog), np.nan)
-    fm = ds["free_moment"]
+    fm = ds.variables["free_moment"]
     if "axis" in fm.dims:
-        fm = fm.sel(axis="z")
-    return fm.transpose("plate", "analog_time").values.astype(float)
+        z = ds.indexes["axis"].get_loc("z")
+        return _array(ds, "free_moment", ("plate", "analog_time", "axis"))[..., z].astype(float)
+    return _array(ds, "free_moment", ("plate", "analog_time")).astype(float)
 
 
 def preprocess_trial(
@@ -205,8 +212,8 @@ def preprocess_trial(
     s, pl = settings, settings.plausibility
     fs_point = float(ds.attrs["point_rate_hz"])
     fs_analog = float(ds.attrs["analog_rate_hz"])
-    t_point = ds["time"].values.astype(float)
-    t_analog = ds["analog_time"].values.astype(float)
+    t_point = ds.variables["time"].values.astype(float)
+    t_analog = ds.variables["analog_time"].values.astype(float)
     check_trial_length(t_point.size, t_analog.size, order=s.filter_order)
     marker_cutoff, note_m = effective_cutoff(
         s.marker_cutoff_hz, fs_point, settings=pl, what="marker"
@@ -215,7 +222,7 @@ def preprocess_trial(
     notes = [n for n in (note_m, note_f) if n]
 
     grf, signs = signed_grf(ds, mode=s.grf_sign, threshold_n=s.stance_threshold_n)
-    plate_index = {int(p): k for k, p in enumerate(ds["plate"].values)}
+    plate_index = {int(p): k for k, p in enumerate(ds.variables["plate"].values)}
     for plate in STEPS:
         if plate not in plate_index:
             raise TrialUnusableError(f"the trial has no plate {plate}")
@@ -243,11 +250,15 @@ def preprocess_trial(
         )
     check_contact_order(stances, fs_analog)
 
-    markers_raw = (
-        ds["markers"].sel(marker=list(MARKER_LABELS)).transpose("marker", "axis", "time").values
-    )
+    # the contract landmarks in MARKER_LABELS order, positions looked up once (as .sel would)
+    wanted = ds.indexes["marker"].get_indexer(list(MARKER_LABELS))
+    if (wanted < 0).any():
+        raise KeyError(
+            f"markers not in the dataset: {[m for m, k in zip(MARKER_LABELS, wanted, strict=True) if k < 0]}"
+        )
+    markers_raw = _array(ds, "markers", ("marker", "axis", "time"))[wanted]
     gaps = fill_gaps(markers_raw, max_gap=s.max_gap_frames, names=MARKER_LABELS)
-    cop_all = ds["cop"].transpose("plate", "axis", "analog_time").values.astype(float)
+    cop_all = _array(ds, "cop", ("plate", "axis", "analog_time")).astype(float)
     corners = _plate_corners(ds)
     markers_unf = gaps.data
     ratio = float("nan")
@@ -266,7 +277,10 @@ def preprocess_trial(
         notes.append(
             "runner in -X: trial turned 180 degrees about the vertical axis into the contract frame"
         )
-    surface = {p: float(ds["plate_surface_z"].sel(plate=p)) for p in STEPS}
+    surface = {
+        p: float(ds.variables["plate_surface_z"].values[ds.indexes["plate"].get_loc(p)])
+        for p in STEPS
+    }
     cond = condition if condition is not None else str(ds.attrs.get("condition", ""))
     check_plate_surface(surface[1], surface[2], condition=cond, settings=pl)
 
