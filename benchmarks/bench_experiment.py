@@ -150,7 +150,8 @@ def main(argv=None) -> int:
     wall = time.perf_counter() - t0
     cpu1 = resource.getrusage(resource.RUSAGE_CHILDREN)
     per_job, snakemake_cpu = _where_the_time_went(cpu_log, epoch0)
-    os.environ.get("VPRUN_BENCH_KEEP_LOG") or (cpu_log.unlink(missing_ok=True), cpu_log.parent.rmdir())
+    cpu_log.unlink(missing_ok=True)
+    cpu_log.parent.rmdir()
     # CPU seconds of snakemake and all its jobs: on a machine shared with other work the wall time
     # grows, this does not; cpu_s / cores bounds the wall time on an otherwise idle machine from below.
     cpu = (cpu1.ru_utime - cpu0.ru_utime) + (cpu1.ru_stime - cpu0.ru_stime)
