@@ -2,7 +2,7 @@
 
 Run from the project root after the dataset exists (e.g. after ``snakemake -c2 results/data/trial_sheet.csv``)::
 
-    .venv/bin/python benchmarks/bench_experiment.py [--configfile extra.yaml] [--cores 2]
+    .venv/bin/python benchmarks/bench_experiment.py [--configfile extra.yaml] [--cores 2] [--workers 2]
 
 It reruns every experiment rule (preprocessing per subject, per-stance analysis,
 aggregation, statistics, Table 1 and the three figures) with ``--forcerun`` and
@@ -11,8 +11,9 @@ jobs and the 1-minute load average before and after to
 ``results/benchmarks/experiment.json``, with where the time went: per job its rule, start and
 end (s after the benchmark's start), wall and CPU (its own and its forked workers'), and the CPU
 of the Snakemake process itself (``benchmarks/jobcpu/sitecustomize.py`` on ``PYTHONPATH``
-records every Python process at exit). The default config's synthetic dataset
-has 500 trials (10 subjects, ``synthetic.scale: paper``). It refuses to run
+records every Python process at exit). ``--workers N`` runs ``exp_preprocess`` and
+``exp_virtual_point`` with N threads (``--set-threads``): their forked workers share the
+subjects. The default config's synthetic dataset has 500 trials (10 subjects, ``synthetic.scale: paper``). It refuses to run
 when anything other than experiment rules would be scheduled (the data would be
 regenerated and timed too). On a shared machine the wall time grows with the
 load; ``cpu_s / cores`` bounds it from below.
@@ -106,7 +107,19 @@ def main(argv=None) -> int:
     ap.add_argument("--cores", type=int, default=2)
     ap.add_argument("--configfile", nargs="*", default=[])
     ap.add_argument("--target-s", type=float, default=15.0)
+    ap.add_argument(
+        "--workers",
+        type=int,
+        default=None,
+        help="threads of exp_preprocess and exp_virtual_point (--set-threads): their forked "
+        "workers share the subjects; default: the rules' own threads",
+    )
     args = ap.parse_args(argv)
+    set_threads = (
+        ["--set-threads", *(f"{r}={args.workers}" for r in ("exp_preprocess", "exp_virtual_point"))]
+        if args.workers
+        else []
+    )
     cfg = ["--configfile", "config/config.yaml", *args.configfile] if args.configfile else []
     # Only modification times decide about the data stage (the experiment rules are forced anyway), so a
     # provenance trigger of an upstream rule cannot sneak its work into the timing.
@@ -118,6 +131,7 @@ def main(argv=None) -> int:
         *EXP_RULES,
         "--cores",
         str(args.cores),
+        *set_threads,
         "--",
         *TARGETS,
     ]
@@ -162,6 +176,7 @@ def main(argv=None) -> int:
     record = {
         "benchmark": "experimental half (exp_* rules, forced rerun)",
         "cores": args.cores,
+        "workers": args.workers,
         "wall_s": round(wall, 2),
         "cpu_s": round(cpu, 2),
         "load_average_1min_before": round(load_before, 2),

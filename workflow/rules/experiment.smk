@@ -59,8 +59,8 @@ register_targets(per_subject("results/exp/preprocessed/{subject}.nc"))
 # Stage: virtual_point (experimental half). VP of the 100 % and 90 % fit windows, R^2,
 # impulses and gait timing for every stance of every subject, then the tidy
 # tables of results/exp/. One job for all subjects: the per-subject work is
-# ~0.1 s, far less than the start-up of a job; `threads` forked workers share the subjects.
-# Params: only
+# ~0.1 s, far less than the start-up of a job; `threads` forked workers can share the
+# subjects. Params: only
 # analysis.drop_fraction and analysis.r2_instants, so changing one of them
 # reruns this stage and what follows, not the preprocessing.
 
@@ -87,10 +87,12 @@ rule exp_virtual_point:
     priority: 10
     conda:
         CONDA_ENV
-    # the subjects are shared among this many forked workers (the tables do not depend on it);
-    # one per subject, at most 4, two for figshare (subjects known after the download);
-    # Snakemake lowers it to --cores
-    threads: max(1, min(4, len(SUBJECTS))) if SUBJECTS else 2
+    # The subjects are shared among `threads` forked workers (the tables do not depend on their
+    # number). One thread: Snakemake starts a job only when all its threads are free at once, so
+    # in a clean build a 2-thread job on the critical path would wait behind 1-thread simulation
+    # jobs for both cores. For a rerun of the experimental half alone:
+    # `snakemake --set-threads exp_virtual_point=2` (bench_experiment.py --workers 2).
+    threads: 1
     params:
         analysis={k: config["analysis"][k] for k in ("drop_fraction", "r2_instants")},
     script:
