@@ -295,7 +295,7 @@ def _smooth_rhs_into(y, p, out):
     out[W_HIP_POS] = 0.0
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _rk_step(y, h, p, K, y_new, tmp):
     """One DOP853 step of size ``h`` from ``y`` (``K[0]`` must hold f(y)); fills K[1:13]."""
     for s in range(1, N_STAGES):
@@ -323,7 +323,7 @@ def _rk_step(y, h, p, K, y_new, tmp):
     _smooth_rhs_into(y_new, p, K[N_STAGES])
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _error_norm(K, h, y, y_new, rtol, atol):
     """scipy's DOP853 error norm over the stepped components (all but ``W_HIP_POS``)."""
     e5 = 0.0
@@ -344,7 +344,7 @@ def _error_norm(K, h, y, y_new, rtol, atol):
     return abs(h) * e5 / math.sqrt((e5 + E3_WEIGHT * e3) * (N_STATE - 1))
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _dense_coefficients(y, y_new, h, p, K, F, tmp):
     """DOP853's continuous extension of one step (``scipy ... rk.Dop853DenseOutput``).
 
@@ -381,7 +381,7 @@ def _dense_coefficients(y, y_new, h, p, K, F, tmp):
             F[3 + r, i] *= h
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _dense_eval(F, y_old, x, out):
     """State at the normalised time ``x`` in [0, 1] of a step (coefficients ``F``)."""
     for i in range(N_STATE):
@@ -395,7 +395,7 @@ def _dense_eval(F, y_old, x, out):
         out[i] = acc + y_old[i]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _event_value(j, y, p, ev):
     """Event function ``j`` (``-1``: the hip power) at ``y``."""
     if j < 0:
@@ -404,7 +404,7 @@ def _event_value(j, y, p, ev):
     return ev[j]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _locate_dense(F, y_old, p, j, x_lo, x_hi, f_lo, f_hi, ys, ev):
     """Root of event ``j`` in ``(x_lo, x_hi]`` on the dense output (Illinois regula falsi).
 
@@ -437,7 +437,7 @@ def _locate_dense(F, y_old, p, j, x_lo, x_hi, f_lo, f_hi, ys, ev):
     return b
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _polish_event(y, h_root, p, K, j, y_out, tmp, ev):
     """State at an event located on the dense output, at integrator precision.
 
@@ -463,7 +463,7 @@ def _polish_event(y, h_root, p, K, j, y_out, tmp, ev):
     return dt
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _hermite_dip(p0, p1, w0, w1, h):
     """Where the hip power may dip through zero and back inside one step (or -1).
 
@@ -487,7 +487,7 @@ def _hermite_dip(p0, p1, w0, w1, h):
     return -1.0
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def integrate_stance_nb(
     y0, p, rtol, atol, t_max, h_init, max_steps, node_t, node_y, node_k, root_t, root_w
 ):
@@ -719,7 +719,7 @@ def integrate_stance_nb(
         h *= factor
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def positive_work_at(times, w_hip, root_t, root_w, n_roots, positive_first, out):
     """Positive hip work (J) at ``times`` (ascending) from the net hip work ``w_hip`` there.
 
@@ -742,7 +742,7 @@ def positive_work_at(times, w_hip, root_t, root_w, n_roots, positive_first, out)
         out[i] = done + (w_hip[i] - w_switch if positive else 0.0)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def sample_stance_nb(node_t, node_y, node_k, n_nodes, p, times, out):
     """States at ``times`` (ascending, within the stance) by DOP853's dense output.
 
@@ -774,7 +774,7 @@ def sample_stance_nb(node_t, node_y, node_k, n_nodes, p, times, out):
     return n_rhs
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def stance_outputs_nb(y, p, out):
     """Per-row ``_leg_and_grf`` of stance states ``y`` (n, 10) into ``out`` (n, 8)."""
     for i in range(y.shape[0]):
@@ -789,14 +789,14 @@ def stance_outputs_nb(y, p, out):
         out[i, 7] = uw
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def stance_outputs_stacked_nb(y, p, out):
     """:func:`stance_outputs_nb` for stacked steps: ``y`` (k, n, 10), ``p`` (k, 16), ``out`` (k, n, 8)."""
     for s in range(y.shape[0]):
         stance_outputs_nb(y[s], p[s], out[s])
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def leg_checks_nb(y, p):
     """Leg speed (m/s) and the projection of foot -> VP on the leg (m) at a stance state.
 
@@ -814,7 +814,7 @@ def _foot_height(t, z0, zd0, g, rhc, th0, thd, offset):
     return z0 + zd0 * t - 0.5 * g * t * t - rhc * math.cos(th0 + thd * t) - offset
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def touchdown_root_nb(lo, hi, z0, zd0, g, rhc, th0, thd, offset, xtol, rtol, maxiter):
     """Root of :func:`_foot_height` in ``[lo, hi]`` by Brent's method.
 
@@ -880,7 +880,7 @@ def touchdown_root_nb(lo, hi, z0, zd0, g, rhc, th0, thd, offset, xtol, rtol, max
 
 
 # ----------------------------------------------------------------------------- one call per stance
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def stance_nb(
     y0,
     p,
