@@ -25,7 +25,15 @@ from vprun.tslip.kernels import (
     stance_rhs_into,
 )
 
-__all__ = ["SolverSettings", "StanceResult", "integrate_stance", "compile_kernels", "ENGINES"]
+__all__ = [
+    "SolverSettings",
+    "StanceResult",
+    "integrate_stance",
+    "stance_buffers",
+    "check_root_count",
+    "compile_kernels",
+    "ENGINES",
+]
 
 ENGINES = ("fast", "reference")
 
@@ -83,7 +91,7 @@ MAX_HIP_POWER_ROOTS = 256
 _BUFFERS: dict[int, tuple[np.ndarray, ...]] = {}
 
 
-def _buffers(max_steps: int) -> tuple[np.ndarray, ...]:
+def stance_buffers(max_steps: int) -> tuple[np.ndarray, ...]:
     """Node and root buffers of the fast integrator (reused: one stance at a time)."""
     if max_steps not in _BUFFERS:
         _BUFFERS[max_steps] = (
@@ -96,8 +104,14 @@ def _buffers(max_steps: int) -> tuple[np.ndarray, ...]:
     return _BUFFERS[max_steps]
 
 
+def check_root_count(n_roots: int) -> None:
+    """Fail loudly where a stance had more hip-power roots than the buffer holds."""
+    if n_roots >= MAX_HIP_POWER_ROOTS:  # pragma: no cover - a chattering hip power
+        raise RuntimeError(f"more than {MAX_HIP_POWER_ROOTS} hip-power roots in one stance")
+
+
 def _fast(y0, p, settings, t_max, n_samples):
-    node_t, node_y, node_k, root_t, root_w = _buffers(settings.max_steps)
+    node_t, node_y, node_k, root_t, root_w = stance_buffers(settings.max_steps)
     times = np.empty(n_samples)
     samples = np.empty((n_samples, N_STATE))
     status, t_end, y_end, t_gx, y_gx, n_rhs, n_roots = stance_nb(
@@ -116,8 +130,7 @@ def _fast(y0, p, settings, t_max, n_samples):
         times,
         samples,
     )
-    if n_roots >= MAX_HIP_POWER_ROOTS:  # pragma: no cover - a chattering hip power
-        raise RuntimeError(f"more than {MAX_HIP_POWER_ROOTS} hip-power roots in one stance")
+    check_root_count(n_roots)
     return STATUS[status], t_end, y_end, t_gx, y_gx, times, samples, n_rhs
 
 

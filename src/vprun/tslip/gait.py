@@ -14,22 +14,21 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from vprun.tslip.engine import SolverSettings, integrate_stance
-from vprun.tslip.kernels import N_STATE, leg_checks_nb
-from vprun.tslip.model import (
-    FallLimits,
-    TSLIPParams,
-    flight_state,
-    flight_theta_integral,
-    foot_position,
-    stance_param_vector,
-    touchdown_time,
+from vprun.tslip import kernels as K
+from vprun.tslip.engine import (
+    SolverSettings,
+    check_root_count,
+    integrate_stance,
+    stance_buffers,
 )
+from vprun.tslip.kernels import N_STATE, STATUS
+from vprun.tslip.model import FallLimits, TSLIPParams
 
 __all__ = [
     "APEX_STATE",
     "StepResult",
     "step",
+    "model_vector",
     "apex_return_map",
     "trunk_excursion",
 ]
@@ -84,6 +83,63 @@ class StepResult:
 _SOLVER_FAILURES = {"step_size_underflow", "too_many_steps"}
 
 
+def model_vector(params: TSLIPParams, *, r_vp: float, limits: FallLimits) -> np.ndarray:
+    """The model vector of the compiled step (layout :data:`vprun.tslip.kernels.MODEL_NAMES`)."""
+    return np.array(
+        [
+            params.mass_kg,
+            params.inertia_kgm2,
+            params.stiffness_n_per_m,
+            params.damping_n_s_per_m2,
+            params.leg_length_m,
+            params.hip_to_com_m,
+            params.gravity_m_per_s2,
+            float(r_vp),
+            limits.min_com_height_m,
+            limits.max_trunk_angle_rad,
+            limits.max_stance_time_s,
+        ]
+    )
+
+
+def _result(base, stage, reason, stance_status: str, n_rhs, rec, p, times, samples) -> StepResult:
+    """The :class:`StepResult` of a compiled step's record (fields the step did not reach keep
+    their defaults)."""
+    if stage == K.STAGE_APEX:
+        return StepResult(
+            "fall" if reason > 1 else "solver_failure", K.STEP_REASONS[reason], **base
+        )
+    v = rec.tolist()
+    base.update(
+        t_flight_down=v[K.REC_T_DOWN],
+        touchdown=rec[K.REC_TOUCHDOWN],
+        foot=(v[7], v[8]),
+        stance_params=p,
+    )
+    if stage == K.STAGE_TOUCHDOWN:
+        return StepResult("fall", K.STEP_REASONS[reason], **base)
+    base.update(stance_time=v[K.REC_STANCE], n_rhs=n_rhs, sample_times=times, samples=samples)
+    if stage == K.STAGE_STANCE:
+        status = stance_status
+        return StepResult(
+            "solver_failure" if status in _SOLVER_FAILURES else "fall", status, **base
+        )
+    base.update(
+        takeoff=rec[K.REC_TAKEOFF],
+        w_hip=v[K.REC_W_HIP],
+        w_hip_pos=v[K.REC_W_HIP_POS],
+        w_damper=v[K.REC_W_DAMPER],
+        grf_x_zero_time=v[K.REC_T_GX],
+        grf_x_zero_state=rec[K.REC_GX_STATE],
+    )
+    if stage == K.STAGE_TAKEOFF:
+        return StepResult("fall", K.STEP_REASONS[reason], **base)
+    base.update(
+        t_flight_up=v[K.REC_T_UP], next_apex=rec[K.REC_NEXT_APEX], theta_mean=v[K.REC_THETA_MEAN]
+    )
+    return StepResult("ok", "", **base)
+
+
 def step(
     apex: np.ndarray,
     *,
@@ -97,6 +153,12 @@ def step(
     n_samples: int = 0,
 ) -> StepResult:
     """Simulate one step from an apex state.
+
+    The checks at apex, the flight down, the leg placement and its checks, the flight up and
+    the step's time-mean trunk angle are compiled (:func:`vprun.tslip.kernels.step_prepare_nb`,
+    :func:`~vprun.tslip.kernels.step_finish_nb`); the fast engine runs them with the stance in
+    one call (:func:`~vprun.tslip.kernels.step_nb`), the reference engine around its
+    ``solve_ivp`` stance.
 
     Parameters
     ----------
@@ -124,75 +186,65 @@ def step(
     """
     settings = settings or SolverSettings()
     limits = limits or FallLimits()
-    apex = np.asarray(apex, dtype=float)
+    apex = np.array(apex, dtype=float)
     if apex.shape != (6,):
         raise ValueError(f"apex must have shape (6,), got {apex.shape}")
-    base = dict(
-        apex=apex.copy(),
-        theta_l=float(theta_l),
-        r_vp=float(r_vp),
-        theta_vp=float(theta_vp),
-        z_ground=float(z_ground),
+    theta_l, r_vp, theta_vp, z_ground = (
+        float(theta_l),
+        float(r_vp),
+        float(theta_vp),
+        float(z_ground),
     )
-    finite = all(math.isfinite(v) for v in apex.tolist())  # cheaper than numpy on 6 values
-    if not finite or not math.isfinite(theta_l) or not math.isfinite(theta_vp):
-        return StepResult("solver_failure", "non_finite_state", **base)
-    if apex[1] - z_ground < limits.min_com_height_m:
-        return StepResult("fall", "com_too_low", **base)
-    if abs(apex[2]) > limits.max_trunk_angle_rad:
-        return StepResult(
-            "fall", "trunk_forward_limit" if apex[2] < 0 else "trunk_backward_limit", **base
+    base = dict(apex=apex, theta_l=theta_l, r_vp=r_vp, theta_vp=theta_vp, z_ground=z_ground)
+    model = model_vector(params, r_vp=r_vp, limits=limits)
+    p = np.empty(K.N_PARAM)
+    rec = np.empty(K.N_REC)
+    if settings.engine == "fast":
+        node_t, node_y, node_k, root_t, root_w = stance_buffers(settings.max_steps)
+        times = np.empty(n_samples)
+        samples = np.empty((n_samples, N_STATE))
+        stage, reason, status, n_rhs, n_roots = K.step_nb(
+            apex,
+            theta_l,
+            theta_vp,
+            z_ground,
+            model,
+            settings.rtol,
+            settings.atol,
+            settings.first_step_s,
+            settings.max_steps,
+            node_t,
+            node_y,
+            node_k,
+            root_t,
+            root_w,
+            times,
+            samples,
+            p,
+            rec,
         )
-    if not 0.0 < theta_l < math.pi:
-        return StepResult("fall", "impossible_leg_angle", **base)
-    t_td = touchdown_time(apex, theta_l, params=params, z_ground=z_ground)
-    if t_td is None:
-        return StepResult("fall", "leg_below_ground_at_apex", **base)
-    td = flight_state(apex, t_td, g=params.gravity_m_per_s2)
-    xf, zf = foot_position(td, theta_l, params=params)
-    p = stance_param_vector(
-        params, r_vp=r_vp, theta_vp=theta_vp, x_foot=xf, z_foot=zf, limits=limits
-    )
-    y0 = np.zeros(N_STATE)
-    y0[:6] = td
-    ld, uw = leg_checks_nb(y0, p)
-    base.update(t_flight_down=t_td, touchdown=td, foot=(xf, zf), stance_params=p)
-    if not ld < 0.0:
-        return StepResult("fall", "leg_not_compressing_at_touchdown", **base)
-    if not uw > 0.0:
-        return StepResult("fall", "grf_undefined", **base)
+        check_root_count(n_roots)
+        return _result(base, stage, reason, STATUS.get(status, ""), n_rhs, rec, p, times, samples)
+    rec[:] = np.nan
+    stage, reason = K.step_prepare_nb(apex, theta_l, theta_vp, z_ground, model, p, rec)
+    if reason:
+        return _result(base, stage, reason, "", 0, rec, p, None, None)
     st = integrate_stance(
-        td, p, settings=settings, t_max=limits.max_stance_time_s, n_samples=n_samples
+        rec[K.REC_TOUCHDOWN],
+        p,
+        settings=settings,
+        t_max=limits.max_stance_time_s,
+        n_samples=n_samples,
     )
-    base.update(
-        stance_time=st.duration_s,
-        n_rhs=st.n_rhs,
-        sample_times=st.sample_times_s,
-        samples=st.samples,
-    )
+    rec[K.REC_STANCE] = st.duration_s
     if st.status != "ok":
-        kind = "solver_failure" if st.status in _SOLVER_FAILURES else "fall"
-        return StepResult(kind, st.status, **base)
-    to = st.end_state[:6].copy()
-    base.update(
-        takeoff=to,
-        w_hip=float(st.end_state[6]),
-        w_hip_pos=float(st.end_state[7]),
-        w_damper=float(st.end_state[8]),
-        grf_x_zero_time=st.grf_x_zero_s,
-        grf_x_zero_state=st.grf_x_zero_state[:6].copy(),
+        return _result(
+            base, K.STAGE_STANCE, 0, st.status, st.n_rhs, rec, p, st.sample_times_s, st.samples
+        )
+    stage, reason = K.step_finish_nb(
+        apex, model, rec, st.duration_s, st.end_state, st.grf_x_zero_s, st.grf_x_zero_state
     )
-    if not to[4] > 0.0:
-        return StepResult("fall", "no_apex_after_takeoff", **base)
-    t_up = to[4] / params.gravity_m_per_s2
-    nxt = flight_state(to, t_up, g=params.gravity_m_per_s2)
-    nxt[4] = 0.0  # exactly at apex
-    total = t_td + st.duration_s + t_up
-    theta_mean = (
-        flight_theta_integral(apex, t_td) + float(st.end_state[9]) + flight_theta_integral(to, t_up)
-    ) / total
-    base.update(t_flight_up=t_up, next_apex=nxt, theta_mean=theta_mean)
-    return StepResult("ok", "", **base)
+    return _result(base, stage, reason, "ok", st.n_rhs, rec, p, st.sample_times_s, st.samples)
 
 
 def apex_return_map(

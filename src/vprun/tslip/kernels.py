@@ -75,6 +75,13 @@ __all__ = [
     "stance_nb",
     "touchdown_root_nb",
     "leg_checks_nb",
+    "STEP_REASONS",
+    "MODEL_NAMES",
+    "N_REC",
+    "touchdown_time_nb",
+    "step_prepare_nb",
+    "step_finish_nb",
+    "step_nb",
 ]
 
 N_STATE = 10
@@ -919,3 +926,268 @@ def stance_nb(
         )
         samples[m - 1, W_HIP_POS] = y_end[W_HIP_POS]
     return status, t_end, y_end, t_gx, y_gx, n_rhs, n_roots
+
+
+# ----------------------------------------------------------------------------- one call per step
+#: Why a step ends before its next apex (``""``: it reached it), by code: the checks at apex and
+#: at touch-down and the take-off check of :func:`vprun.tslip.gait.step`, in the order it makes
+#: them. A stance that ends without take-off reports the stance status (:data:`STATUS`) instead.
+STEP_REASONS = (
+    "",
+    "non_finite_state",
+    "com_too_low",
+    "trunk_forward_limit",
+    "trunk_backward_limit",
+    "impossible_leg_angle",
+    "leg_below_ground_at_apex",
+    "leg_not_compressing_at_touchdown",
+    "grf_undefined",
+    "no_apex_after_takeoff",
+)
+_SR = {name: code for code, name in enumerate(STEP_REASONS)}
+_SR_NON_FINITE_STATE = _SR["non_finite_state"]
+_SR_COM_TOO_LOW = _SR["com_too_low"]
+_SR_TRUNK_FORWARD_LIMIT = _SR["trunk_forward_limit"]
+_SR_TRUNK_BACKWARD_LIMIT = _SR["trunk_backward_limit"]
+_SR_IMPOSSIBLE_LEG_ANGLE = _SR["impossible_leg_angle"]
+_SR_LEG_BELOW_GROUND_AT_APEX = _SR["leg_below_ground_at_apex"]
+_SR_LEG_NOT_COMPRESSING_AT_TOUCHDOWN = _SR["leg_not_compressing_at_touchdown"]
+_SR_GRF_UNDEFINED = _SR["grf_undefined"]
+_SR_NO_APEX_AFTER_TAKEOFF = _SR["no_apex_after_takeoff"]
+#: How far a step got: at apex, at touch-down (flight down and leg placed), after the stance
+#: integration, at take-off, at the next apex.
+STAGE_APEX, STAGE_TOUCHDOWN, STAGE_STANCE, STAGE_TAKEOFF, STAGE_APEX_NEXT = 0, 1, 2, 3, 4
+#: Layout of the model vector of :func:`step_prepare_nb` (:func:`vprun.tslip.gait.model_vector`):
+#: the first seven entries of :data:`PARAM_NAMES`, the VP radius (m), the lowest CoM height
+#: above the ground (m), the largest trunk angle (rad) and the longest stance (s).
+MODEL_NAMES = PARAM_NAMES[:7] + ("r_vp", "min_com_height", "theta_max", "t_max")
+#: Layout of a step's record (:func:`step_nb`; times in s from the step's start apex, states
+#: ``x, z, theta, xdot, zdot, thetadot``): slices and positions.
+REC_T_DOWN = 0
+REC_TOUCHDOWN = slice(1, 7)
+REC_FOOT = slice(7, 9)
+REC_STANCE = 9
+REC_TAKEOFF = slice(10, 16)
+REC_T_UP = 16
+REC_NEXT_APEX = slice(17, 23)
+REC_W_HIP, REC_W_HIP_POS, REC_W_DAMPER, REC_THETA_MEAN, REC_T_GX = 23, 24, 25, 26, 27
+REC_GX_STATE = slice(28, 34)
+N_REC = 34
+_EPS = float(np.finfo(np.float64).eps)
+
+
+@register_jitable
+def _apex_foot_height(t, z0, zd0, g, rhc, th0, thd, l0_sl, z_ground):
+    """Foot height above ``z_ground`` (m) at time ``t`` of a flight from apex, leg held at rest
+    length (``l0_sl = l0 sin(theta_L)``); the association of :func:`touchdown_time_nb`'s checks."""
+    return z0 + zd0 * t - 0.5 * g * t * t - rhc * math.cos(th0 + thd * t) - l0_sl - z_ground
+
+
+@njit(cache=True, error_model="numpy")
+def touchdown_time_nb(z0, th0, zd0, thd, theta_l, g, rhc, l0, z_ground):
+    """Time (s) from apex to touch-down, NaN if the foot is not above the ground at apex.
+
+    The first root of the foot height after apex by Brent's method (:func:`touchdown_root_nb`)
+    on a bracket that provably holds it: the foot height is concave in ``t`` while
+    ``r_hc thetadot^2 < g``; otherwise the bracket is searched on a grid of 2049 points for
+    the first sign change (see :func:`vprun.tslip.model.touchdown_time`).
+    """
+    sl = math.sin(theta_l)
+    l0_sl = l0 * sl
+    f0 = _apex_foot_height(0.0, z0, zd0, g, rhc, th0, thd, l0_sl, z_ground)
+    if not f0 > 0.0:
+        return math.nan
+    # beyond t_hi the CoM bound z(t) + r_hc - l0 sin(theta_L) is below the ground
+    reach = z0 + rhc - l0_sl - z_ground
+    t_hi = (zd0 + math.sqrt(zd0 * zd0 + 2.0 * g * max(reach, 0.0))) / g * (1 + 1e-12) + 1e-12
+    lo, hi = 0.0, t_hi
+    if not rhc * thd * thd < g:  # a trunk spinning faster than ~10 rad/s
+        n = 2049
+        step = t_hi / (n - 1)
+        prev = 0.0
+        for i in range(n):
+            t = i * step if i < n - 1 else t_hi  # as numpy.linspace(0, t_hi, n)
+            if _apex_foot_height(t, z0, zd0, g, rhc, th0, thd, l0_sl, z_ground) <= 0.0:
+                lo, hi = (prev, t) if i > 0 else (t, t)
+                break
+            prev = t
+    return touchdown_root_nb(
+        lo, hi, z0, zd0, g, rhc, th0, thd, l0_sl + z_ground, 1e-16, 4 * _EPS, 200
+    )
+
+
+@register_jitable
+def flight_into(state, t, g, out):
+    """Closed-form flight: ``out`` = state ``(x, z, theta, xdot, zdot, thetadot)`` after ``t`` (s)."""
+    x, z, th, xd, zd, thd = state[0], state[1], state[2], state[3], state[4], state[5]
+    out[0] = x + xd * t
+    out[1] = z + zd * t - 0.5 * g * t * t
+    out[2] = th + thd * t
+    out[3] = xd
+    out[4] = zd - g * t
+    out[5] = thd
+
+
+@register_jitable
+def _theta_integral(state, t):
+    """``int_0^t theta dt`` (rad s) over a flight of duration ``t`` from ``state``."""
+    return state[2] * t + 0.5 * state[5] * t * t
+
+
+@njit(cache=True, error_model="numpy")
+def step_prepare_nb(apex, theta_l, theta_vp, z_ground, model, p, rec):
+    """A step from apex to touch-down: the checks at apex, the flight down and the leg placed.
+
+    Parameters
+    ----------
+    apex : array (6,)
+        Start apex ``(x, z, theta, xdot, zdot, thetadot)`` (m, rad, m/s, rad/s).
+    theta_l, theta_vp, z_ground : float
+        Leg angle at touch-down (rad), VP angle (rad), ground height of the contact (m).
+    model : array (11,)
+        :data:`MODEL_NAMES`.
+    p : array (16,)
+        Receives the stance parameter vector (:data:`PARAM_NAMES`).
+    rec : array (N_REC,)
+        Receives the touch-down part of the step's record (time, state, foot).
+
+    Returns
+    -------
+    stage, reason : int
+        :data:`STAGE_TOUCHDOWN` and 0 if the stance can start, else the stage reached and the
+        code in :data:`STEP_REASONS`.
+    """
+    finite = math.isfinite(theta_l) and math.isfinite(theta_vp)
+    for i in range(6):
+        finite = finite and math.isfinite(apex[i])
+    if not finite:
+        return STAGE_APEX, _SR_NON_FINITE_STATE
+    g, rhc, l0 = model[6], model[5], model[4]
+    if apex[1] - z_ground < model[8]:
+        return STAGE_APEX, _SR_COM_TOO_LOW
+    if abs(apex[2]) > model[9]:
+        if apex[2] < 0:
+            return STAGE_APEX, _SR_TRUNK_FORWARD_LIMIT
+        return STAGE_APEX, _SR_TRUNK_BACKWARD_LIMIT
+    if not 0.0 < theta_l < math.pi:
+        return STAGE_APEX, _SR_IMPOSSIBLE_LEG_ANGLE
+    t_td = touchdown_time_nb(apex[1], apex[2], apex[4], apex[5], theta_l, g, rhc, l0, z_ground)
+    if math.isnan(t_td):
+        return STAGE_APEX, _SR_LEG_BELOW_GROUND_AT_APEX
+    rec[REC_T_DOWN] = t_td
+    td = rec[REC_TOUCHDOWN]
+    flight_into(apex, t_td, g, td)
+    xf = td[0] + rhc * math.sin(td[2]) + l0 * math.cos(theta_l)
+    zf = td[1] - rhc * math.cos(td[2]) - l0 * math.sin(theta_l)
+    rec[7] = xf
+    rec[8] = zf
+    r_vp = model[7]
+    for i in range(7):
+        p[i] = model[i]
+    p[7] = r_vp
+    p[8] = theta_vp
+    p[9] = xf
+    p[10] = zf
+    p[11] = 1.0
+    p[12] = zf + model[8]
+    p[13] = model[9]
+    p[14] = -r_vp * math.sin(theta_vp)
+    p[15] = r_vp * math.cos(theta_vp)
+    y0 = np.zeros(N_STATE)
+    y0[:6] = td
+    ll, ld, fa, gx, gz, tau, phid, uw = _leg_and_grf(y0, p)
+    if not ld < 0.0:
+        return STAGE_TOUCHDOWN, _SR_LEG_NOT_COMPRESSING_AT_TOUCHDOWN
+    if not uw > 0.0:
+        return STAGE_TOUCHDOWN, _SR_GRF_UNDEFINED
+    return STAGE_TOUCHDOWN, 0
+
+
+@njit(cache=True, error_model="numpy")
+def step_finish_nb(apex, model, rec, t_end, y_end, t_gx, y_gx):
+    """A step from take-off to the next apex, after a stance that ended with take-off.
+
+    Fills the take-off state, the stance's work integrals and the zero of the horizontal GRF,
+    then (if the runner rises) the flight up, the next apex (``zdot = 0`` exactly) and the
+    time-mean trunk angle over the step into ``rec``. Returns the stage and reason code
+    (:data:`STAGE_APEX_NEXT` and 0, or :data:`STAGE_TAKEOFF` and ``no_apex_after_takeoff``).
+    """
+    g = model[6]
+    rec[REC_STANCE] = t_end
+    to = rec[REC_TAKEOFF]
+    for i in range(6):
+        to[i] = y_end[i]
+        rec[REC_GX_STATE.start + i] = y_gx[i]
+    rec[REC_W_HIP] = y_end[W_HIP]
+    rec[REC_W_HIP_POS] = y_end[W_HIP_POS]
+    rec[REC_W_DAMPER] = y_end[8]
+    rec[REC_T_GX] = t_gx
+    if not to[4] > 0.0:
+        return STAGE_TAKEOFF, _SR_NO_APEX_AFTER_TAKEOFF
+    t_up = to[4] / g
+    rec[REC_T_UP] = t_up
+    nxt = rec[REC_NEXT_APEX]
+    flight_into(to, t_up, g, nxt)
+    nxt[4] = 0.0  # exactly at apex
+    t_td = rec[REC_T_DOWN]
+    total = t_td + t_end + t_up
+    rec[REC_THETA_MEAN] = (
+        _theta_integral(apex, t_td) + y_end[9] + _theta_integral(to, t_up)
+    ) / total
+    return STAGE_APEX_NEXT, 0
+
+
+@njit(cache=True, error_model="numpy")
+def step_nb(
+    apex,
+    theta_l,
+    theta_vp,
+    z_ground,
+    model,
+    rtol,
+    atol,
+    h_init,
+    max_steps,
+    node_t,
+    node_y,
+    node_k,
+    root_t,
+    root_w,
+    times,
+    samples,
+    p,
+    rec,
+):
+    """One step of the fast engine in one call: :func:`step_prepare_nb`, the stance
+    (:func:`stance_nb`, with ``times.size`` samples) and :func:`step_finish_nb`.
+
+    Returns ``stage, reason, stance_status, n_rhs, n_roots`` (``stance_status``: key of
+    :data:`STATUS`, -1 if no stance was integrated).
+    """
+    rec[:] = np.nan
+    stage, reason = step_prepare_nb(apex, theta_l, theta_vp, z_ground, model, p, rec)
+    if reason != 0:
+        return stage, reason, -1, 0, 0
+    y0 = np.zeros(N_STATE)
+    y0[:6] = rec[REC_TOUCHDOWN]
+    status, t_end, y_end, t_gx, y_gx, n_rhs, n_roots = stance_nb(
+        y0,
+        p,
+        rtol,
+        atol,
+        model[10],
+        h_init,
+        max_steps,
+        node_t,
+        node_y,
+        node_k,
+        root_t,
+        root_w,
+        times,
+        samples,
+    )
+    rec[REC_STANCE] = t_end
+    if status != 0:
+        return STAGE_STANCE, 0, status, n_rhs, n_roots
+    stage, reason = step_finish_nb(apex, model, rec, t_end, y_end, t_gx, y_gx)
+    return stage, reason, status, n_rhs, n_roots
