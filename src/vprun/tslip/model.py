@@ -23,10 +23,8 @@ from vprun.tslip.kernels import (
     stance_outputs_nb,
     stance_outputs_stacked_nb,
     stance_rhs_into,
-    touchdown_root_nb,
+    touchdown_time_nb,
 )
-
-_EPS = float(np.finfo(float).eps)
 
 __all__ = [
     "STANCE_STATE",
@@ -352,30 +350,15 @@ def touchdown_time(
     float or None
         ``None`` if the foot is at or below the ground already at apex (the leg cannot be placed).
     """
-    z0, th0, zd0, thd = float(apex[1]), float(apex[2]), float(apex[4]), float(apex[5])
-    g, rhc, l0 = params.gravity_m_per_s2, params.hip_to_com_m, params.leg_length_m
-    sl = math.sin(theta_l)
-
-    def foot_height(t: float) -> float:
-        return z0 + zd0 * t - 0.5 * g * t * t - rhc * math.cos(th0 + thd * t) - l0 * sl - z_ground
-
-    f0 = foot_height(0.0)
-    if not f0 > 0.0:
-        return None
-    # beyond t_hi the CoM bound z(t) + r_hc - l0 sin(theta_L) is below the ground
-    reach = z0 + rhc - l0 * sl - z_ground
-    t_hi = (zd0 + math.sqrt(zd0 * zd0 + 2.0 * g * max(reach, 0.0))) / g * (1 + 1e-12) + 1e-12
-    if rhc * thd * thd < g:
-        lo, hi = 0.0, t_hi
-    else:  # pragma: no cover - trunk spinning faster than ~10 rad/s
-        grid = np.linspace(0.0, t_hi, 2049)
-        vals = np.array([foot_height(t) for t in grid])
-        idx = int(np.argmax(vals <= 0.0))
-        lo, hi = grid[idx - 1], grid[idx]
-    # scipy.optimize.brentq's algorithm, compiled (no Python call-back per iteration)
-    root = touchdown_root_nb(
-        float(lo), float(hi), z0, zd0, g, rhc, th0, thd, l0 * sl + z_ground, 1e-16, 4 * _EPS, 200
+    root = touchdown_time_nb(
+        float(apex[1]),
+        float(apex[2]),
+        float(apex[4]),
+        float(apex[5]),
+        float(theta_l),
+        params.gravity_m_per_s2,
+        params.hip_to_com_m,
+        params.leg_length_m,
+        float(z_ground),
     )
-    if math.isnan(root):  # pragma: no cover - the bracket is built to hold a sign change
-        raise ValueError("touchdown_time: the bracket holds no sign change")
-    return float(root)
+    return None if math.isnan(root) else float(root)
