@@ -221,33 +221,33 @@ def integrate_stance(
 def compile_kernels() -> int:
     """Compile (or load from numba's on-disk cache) every kernel a simulation job uses.
 
-    Runs one stance of the default model from a touch-down near the base gait, with samples and
-    outputs, so that the workflow's warm-up job (rule ``numba_warmup``) writes the cache before
-    the simulation jobs fan out. Returns the right-hand-side evaluations of that stance.
+    Runs one step of the default model from an apex near the base gait through the fast engine
+    (the compiled step with its stance), with samples and their post-processing, and one stance
+    on its own, so that the workflow's warm-up job (rule ``numba_warmup``) writes the cache
+    before the simulation jobs fan out. Returns the right-hand-side evaluations of that stance.
     """
+    from vprun.tslip.gait import step
     from vprun.tslip.model import (
         TSLIPParams,
-        flight_state,
-        foot_position,
         stance_outputs,
         stance_outputs_stacked,
-        stance_param_vector,
         touchdown_time,
     )
+    from vprun.tslip.quantities import gait_quantities
 
     prm = TSLIPParams()
     apex = np.array([0.0, 1.043, -0.177, 5.0, 0.0, 0.419])
     theta_l = math.radians(66.0)
-    t_td = touchdown_time(apex, theta_l, params=prm, z_ground=0.0)
-    td = flight_state(apex, t_td, g=prm.gravity_m_per_s2)
-    xf, zf = foot_position(td, theta_l, params=prm)
-    p = stance_param_vector(prm, r_vp=0.3, theta_vp=math.radians(-180.0), x_foot=xf, z_foot=zf)
-    y0 = np.zeros(N_STATE)
-    y0[:6] = td
-    leg_checks_nb(y0, p)  # the touch-down checks of every step
-    st = integrate_stance(td, p, settings=SolverSettings(), t_max=1.0, n_samples=5)
+    touchdown_time(apex, theta_l, params=prm, z_ground=0.0)
+    res = step(
+        apex, params=prm, theta_l=theta_l, r_vp=0.3, theta_vp=math.radians(-180.0), n_samples=5
+    )
+    if not res.ok:  # pragma: no cover - a fixed, tested state
+        raise RuntimeError(f"warm-up step did not finish: {res.status} {res.reason}")
+    gait_quantities([res], prm)
+    p = res.stance_params
+    leg_checks_nb(res.samples[0], p)
+    st = integrate_stance(res.touchdown, p, settings=SolverSettings(), t_max=1.0, n_samples=5)
     stance_outputs(st.samples, p)
     stance_outputs_stacked(st.samples[None], p[None])
-    if st.status != "ok":  # pragma: no cover - a fixed, tested state
-        raise RuntimeError(f"warm-up stance did not finish: {st.status}")
     return st.n_rhs

@@ -255,6 +255,33 @@ def _hip_power(y, p):
 
 
 @register_jitable
+def _rhs_terms(y, p):
+    """Stance right-hand side ``dy/dt`` (paper eq. EoM) as a tuple of its 10 components.
+
+    A tuple of scalars, not an array: the compiled integrator writes it into a row of its
+    stage array without making an array view per stage (each view costs two atomic
+    reference-count operations, which were most of the integrator's time).
+    """
+    m, J, c, l0, g = p[0], p[1], p[3], p[4], p[6]
+    xf, zf = p[9], p[10]
+    ll, ld, fa, gx, gz, tau, phid, uw = _leg_and_grf(y, p)
+    php = tau * (y[5] - phid)
+    return (
+        y[3],
+        y[4],
+        y[5],
+        gx / m,
+        gz / m - g,
+        # J thetaddot = (F - C) x G: the GRF acting at the foot, carried by the massless leg
+        ((xf - y[0]) * gz - (zf - y[1]) * gx) / J,
+        php,
+        php if php > 0.0 else 0.0,
+        c * (l0 - ll) * ld * ld,
+        y[2],
+    )
+
+
+@register_jitable
 def stance_rhs_into(y, p, out):
     """Stance right-hand side ``dy/dt`` (paper eq. EoM) written into ``out``.
 
@@ -267,21 +294,9 @@ def stance_rhs_into(y, p, out):
     out : array (10,)
         Receives the derivative.
     """
-    m, J, c, l0, g = p[0], p[1], p[3], p[4], p[6]
-    xf, zf = p[9], p[10]
-    ll, ld, fa, gx, gz, tau, phid, uw = _leg_and_grf(y, p)
-    out[0] = y[3]
-    out[1] = y[4]
-    out[2] = y[5]
-    out[3] = gx / m
-    out[4] = gz / m - g
-    # J thetaddot = (F - C) x G: the GRF acting at the foot, carried by the massless leg
-    out[5] = ((xf - y[0]) * gz - (zf - y[1]) * gx) / J
-    php = tau * (y[5] - phid)
-    out[6] = php
-    out[7] = php if php > 0.0 else 0.0
-    out[8] = c * (l0 - ll) * ld * ld
-    out[9] = y[2]
+    (out[0], out[1], out[2], out[3], out[4], out[5], out[6], out[7], out[8], out[9]) = _rhs_terms(
+        y, p
+    )
 
 
 @register_jitable
@@ -296,10 +311,20 @@ def stance_events_into(y, p, out):
 
 
 @register_jitable
-def _smooth_rhs_into(y, p, out):
-    """The right-hand side the fast integrator steps: the kinked ``max(P_hip, 0)`` left out."""
-    stance_rhs_into(y, p, out)
-    out[W_HIP_POS] = 0.0
+def _smooth_rhs_into(y, p, K, row):
+    """The right-hand side the fast integrator steps, into row ``row`` of the stage array ``K``:
+    the kinked ``max(P_hip, 0)`` left out."""
+    d0, d1, d2, d3, d4, d5, d6, d7, d8, d9 = _rhs_terms(y, p)
+    K[row, 0] = d0
+    K[row, 1] = d1
+    K[row, 2] = d2
+    K[row, 3] = d3
+    K[row, 4] = d4
+    K[row, 5] = d5
+    K[row, 6] = d6
+    K[row, W_HIP_POS] = 0.0
+    K[row, 8] = d8
+    K[row, 9] = d9
 
 
 @njit(cache=True, error_model="numpy")
@@ -316,7 +341,7 @@ def _rk_step(y, h, p, K, y_new, tmp):
                 tmp[i] += K[j, i] * a
         for i in range(N_STATE):
             tmp[i] = y[i] + h * tmp[i]
-        _smooth_rhs_into(tmp, p, K[s])
+        _smooth_rhs_into(tmp, p, K, s)
     for i in range(N_STATE):
         tmp[i] = 0.0
     for j in range(N_STAGES):
@@ -327,7 +352,7 @@ def _rk_step(y, h, p, K, y_new, tmp):
             tmp[i] += K[j, i] * b
     for i in range(N_STATE):
         y_new[i] = y[i] + h * tmp[i]
-    _smooth_rhs_into(y_new, p, K[N_STAGES])
+    _smooth_rhs_into(y_new, p, K, N_STAGES)
 
 
 @njit(cache=True, error_model="numpy")
@@ -369,7 +394,7 @@ def _dense_coefficients(y, y_new, h, p, K, F, tmp):
                 tmp[i] += K[j, i] * a
         for i in range(N_STATE):
             tmp[i] = y[i] + h * tmp[i]
-        _smooth_rhs_into(tmp, p, K[N_STAGES + 1 + s])
+        _smooth_rhs_into(tmp, p, K, N_STAGES + 1 + s)
     for i in range(N_STATE):
         dy = y_new[i] - y[i]
         F[0, i] = dy
@@ -559,7 +584,7 @@ def integrate_stance_nb(
     crossed = np.zeros(N_EVENTS, dtype=np.bool_)
     y_gx = np.full(n, np.nan)
     t_gx = np.nan
-    _smooth_rhs_into(y, p, K[0])
+    _smooth_rhs_into(y, p, K, 0)
     n_rhs = 1
     stance_events_into(y, p, ev_old)
     ev_old[
@@ -681,13 +706,17 @@ def integrate_stance_nb(
                     root_t[n_roots] = t + xr * h
                     root_w[n_roots] = ys[W_HIP]
                     n_roots += 1
-        node_k[n_nodes - 1, :, :] = K[: N_STAGES + 1]
+        for s in range(N_STAGES + 1):  # element loops: a slice copy makes array views
+            for i in range(n):
+                node_k[n_nodes - 1, s, i] = K[s, i]
         node_t[n_nodes] = t + h
-        node_y[n_nodes, :] = y_new
+        for i in range(n):
+            node_y[n_nodes, i] = y_new[i]
         if best_j >= 0:
             node_y[n_nodes, W_HIP_POS] = math.nan  # past the end of the stance
             n_nodes += 1
-            K_loc[0, :] = K[0, :]
+            for i in range(n):
+                K_loc[0, i] = K[0, i]
             dt = _polish_event(y, x_end * h, p, K_loc, best_j, y_end, tmp, ev)
             n_rhs += N_STAGES
             y_end[W_HIP_POS] = w_pos_done + (y_end[W_HIP] - w_switch if positive else 0.0)
@@ -703,11 +732,13 @@ def integrate_stance_nb(
                 positive_first,
             )
         t += h
-        y[:] = y_new
+        for i in range(n):
+            y[i] = y_new[i]
         y[W_HIP_POS] = w_pos_done + (y[W_HIP] - w_switch if positive else 0.0)
         node_y[n_nodes, W_HIP_POS] = y[W_HIP_POS]
         n_nodes += 1
-        K[0, :] = K[N_STAGES, :]
+        for i in range(n):
+            K[0, i] = K[N_STAGES, i]
         for j in range(N_EVENTS):
             ev_old[j] = ev_new[j]
         if t > t_max:
@@ -762,22 +793,31 @@ def sample_stance_nb(node_t, node_y, node_k, n_nodes, p, times, out):
     K = np.empty((N_STAGES_EXTENDED, n))
     F = np.empty((INTERPOLATOR_POWER, n))
     tmp = np.empty(n)
+    y_a = np.empty(n)
+    y_b = np.empty(n)
+    ys = np.empty(n)
     idx = -1
     n_rhs = 0
     seg = 0
+    # element loops, not row views: each array view costs two atomic reference-count updates
     for k in range(times.size):
         ts = times[k]
         while seg + 2 < n_nodes and node_t[seg + 1] <= ts:
             seg += 1
         if seg != idx:
             idx = seg
-            K[: N_STAGES + 1, :] = node_k[idx]
-            _dense_coefficients(
-                node_y[idx], node_y[idx + 1], node_t[idx + 1] - node_t[idx], p, K, F, tmp
-            )
+            for s in range(N_STAGES + 1):
+                for i in range(n):
+                    K[s, i] = node_k[idx, s, i]
+            for i in range(n):
+                y_a[i] = node_y[idx, i]
+                y_b[i] = node_y[idx + 1, i]
+            _dense_coefficients(y_a, y_b, node_t[idx + 1] - node_t[idx], p, K, F, tmp)
             n_rhs += 3
         x = (ts - node_t[idx]) / (node_t[idx + 1] - node_t[idx])
-        _dense_eval(F, node_y[idx], x, out[k])
+        _dense_eval(F, y_a, x, ys)
+        for i in range(n):
+            out[k, i] = ys[i]
     return n_rhs
 
 
@@ -1191,3 +1231,113 @@ def step_nb(
         return STAGE_STANCE, 0, status, n_rhs, n_roots
     stage, reason = step_finish_nb(apex, model, rec, t_end, y_end, t_gx, y_gx)
     return stage, reason, status, n_rhs, n_roots
+
+
+# ----------------------------------------------------------------------------- post-processing
+#: Rows of the series array of :func:`stance_series_nb`, in the order of
+#: ``vprun.tslip.quantities.SERIES_VARIABLES``.
+SERIES_NAMES = (
+    "com_x_m",
+    "com_z_m",
+    "com_xdot_m_per_s",
+    "com_zdot_m_per_s",
+    "trunk_angle_deg",
+    "grf_x_bw",
+    "grf_z_bw",
+    "hip_torque_nm",
+    "leg_length_m",
+    "kinetic_energy_j",
+    "potential_energy_j",
+    "spring_energy_j",
+    "hip_work_cum_j",
+    "damper_work_cum_j",
+)
+#: Columns of the peak array of :func:`stance_series_nb`: refined maxima of the vertical GRF
+#: and of the horizontal GRF's magnitude (N), of the trunk angle and of its negative (rad), of
+#: the leg compression ``l0 - l`` (m).
+PEAK_NAMES = ("grf_z", "abs_grf_x", "theta", "minus_theta", "deflection")
+_RAD_TO_DEG = 180.0 / math.pi  # numpy.degrees multiplies by this
+
+
+@register_jitable
+def _refined_row_max(v):
+    """Maximum of ``v`` (first one), refined by the parabola through it and its neighbours
+    when it is interior (``b - (a - c)^2 / (8 (a - 2 b + c))``)."""
+    n = v.size
+    i = 0
+    for j in range(1, n):
+        if v[j] > v[i]:
+            i = j
+    b = v[i]
+    if 0 < i < n - 1:
+        a = v[i - 1]
+        c = v[i + 1]
+        den = a - 2 * b + c
+        if den != 0.0:
+            d = a - c
+            return b - 0.125 * (d * d) / den
+    return b
+
+
+@njit(cache=True, error_model="numpy")
+def stance_series_nb(y, p, rows, zg, bw, r_hc, series, peaks, hip_x, hip_z, grf):
+    """Stance series and sample-based peaks of stacked steps, one pass over the samples.
+
+    Parameters
+    ----------
+    y : array (k, n, 10)
+        Stance samples of ``k`` steps.
+    p : array (k, 16)
+        Their parameter vectors (:data:`PARAM_NAMES`).
+    rows : int array (k,)
+        Row of each step in ``series`` and ``peaks``.
+    zg : array (k,)
+        Ground height of each step's contact (m).
+    bw, r_hc : float
+        Body weight (N) and hip-to-CoM distance (m).
+    series : array (14, n_rows, n)
+        Receives :data:`SERIES_NAMES` (the units of ``vprun.tslip.quantities.SERIES_VARIABLES``).
+    peaks : array (n_rows, 5)
+        Receives :data:`PEAK_NAMES`.
+    hip_x, hip_z : array (k, n)
+        Receive the foot's position relative to the hip (m), for the VP.
+    grf : array (k, n, 2)
+        Receives the GRF (N).
+    """
+    k_steps, n = y.shape[0], y.shape[1]
+    work = np.empty((5, n))
+    for s in range(k_steps):
+        r = rows[s]
+        m, J, k_leg, l0 = p[s, 0], p[s, 1], p[s, 2], p[s, 4]
+        g, xf, zf = p[s, 6], p[s, 9], p[s, 10]
+        z0 = zg[s]
+        for i in range(n):
+            ys = y[s, i]
+            ll, ld, fa, gx, gz, tau, phid, uw = _leg_and_grf(ys, p[s])
+            xd, zd, thd = ys[3], ys[4], ys[5]
+            series[0, r, i] = ys[0] - xf
+            series[1, r, i] = ys[1] - z0
+            series[2, r, i] = xd
+            series[3, r, i] = zd
+            series[4, r, i] = ys[2] * _RAD_TO_DEG
+            series[5, r, i] = gx / bw
+            series[6, r, i] = gz / bw
+            series[7, r, i] = tau
+            series[8, r, i] = ll
+            series[9, r, i] = 0.5 * m * (xd * xd + zd * zd) + 0.5 * J * (thd * thd)
+            series[10, r, i] = m * g * (ys[1] - z0)
+            dl = l0 - ll
+            series[11, r, i] = 0.5 * k_leg * (dl * dl)
+            series[12, r, i] = ys[6]
+            series[13, r, i] = ys[8]
+            work[0, i] = gz
+            work[1, i] = abs(gx)
+            work[2, i] = ys[2]
+            work[3, i] = -ys[2]
+            work[4, i] = dl
+            hip_x[s, i] = xf - (ys[0] + r_hc * math.sin(ys[2]))
+            hip_z[s, i] = zf - (ys[1] - r_hc * math.cos(ys[2]))
+            grf[s, i, 0] = gx
+            grf[s, i, 1] = gz
+        for j in range(5):
+            peaks[r, j] = _refined_row_max(work[j])

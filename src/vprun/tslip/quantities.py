@@ -29,7 +29,8 @@ from collections.abc import Sequence
 import numpy as np
 
 from vprun.tslip.gait import StepResult
-from vprun.tslip.model import TSLIPParams, stance_outputs_stacked
+from vprun.tslip.kernels import PEAK_NAMES, SERIES_NAMES, stance_series_nb
+from vprun.tslip.model import TSLIPParams
 from vprun.virtual_point import vp_least_squares, vp_least_squares_batch
 
 __all__ = [
@@ -91,6 +92,7 @@ SERIES_VARIABLES: dict[str, tuple[str, str]] = {
     "hip_work_cum_j": ("J", "hip work since touch-down"),
     "damper_work_cum_j": ("J", "damper dissipation since touch-down"),
 }
+assert tuple(SERIES_VARIABLES) == SERIES_NAMES  # the rows stance_series_nb fills
 
 
 def vp_least_squares_hip(
@@ -147,26 +149,33 @@ def vp_least_squares_hip_batch(
     gait has one or two such patterns (touch-down, and take-off when its force is zero).
     """
     samples = np.asarray(samples, dtype=float)
-    k = samples.shape[0]
-    out = np.empty((k, 2))
-    if k == 0:
-        return out
+    if samples.shape[0] == 0:
+        return np.empty((0, 2))
     hx = samples[..., 0] + r_hc * np.sin(samples[..., 2])
     hz = samples[..., 1] - r_hc * np.cos(samples[..., 2])
-    norm = np.hypot(grf_x, grf_z)
+    # foot relative to the hip at each sample
+    return _vp_of_lines(
+        foot[:, 0][:, None] - hx, foot[:, 1][:, None] - hz, np.stack([grf_x, grf_z], axis=-1)
+    )
+
+
+def _vp_of_lines(hip_x: np.ndarray, hip_z: np.ndarray, grf: np.ndarray) -> np.ndarray:
+    """VP (k, 2) relative to the hip of ``k`` stances from the foot's position relative to the
+    hip (k, n) and the GRF (k, n, 2) at their samples: :func:`vp_least_squares_hip_batch` after
+    its geometry (lines of zero force skipped, the steps grouped by the samples they keep)."""
+    k = grf.shape[0]
+    out = np.empty((k, 2))
+    norm = np.hypot(grf[..., 0], grf[..., 1])
     keep = norm > 1e-9 * np.maximum(norm.max(axis=1), 1.0)[:, None]
     groups: dict[bytes, list[int]] = {}
     for row, key in enumerate(np.packbits(keep, axis=1)):
         groups.setdefault(key.tobytes(), []).append(row)
     for members in groups.values():
-        rows = np.array(members)
+        rows = _as_slice(np.array(members))
         cols = np.flatnonzero(keep[members[0]])
-        # foot relative to the hip at each kept sample
-        px = foot[rows, 0][:, None] - hx[np.ix_(rows, cols)]
-        pz = foot[rows, 1][:, None] - hz[np.ix_(rows, cols)]
+        cols = _as_slice(cols)
         out[rows] = vp_least_squares_batch(
-            np.stack([px, pz], axis=-1),
-            np.stack([grf_x[np.ix_(rows, cols)], grf_z[np.ix_(rows, cols)]], axis=-1),
+            np.stack([hip_x[rows][:, cols], hip_z[rows][:, cols]], axis=-1), grf[rows][:, cols]
         )
     return out
 
@@ -238,15 +247,11 @@ def gait_quantities(
     if n_samples is None:
         n_samples = next((s.samples.shape[0] for s in steps if s.ok), 0)
     q = {k: np.full(n_rows, np.nan) for k in STEP_VARIABLES}
-    series = {k: np.full((n_rows, n_samples), np.nan) for k in SERIES_VARIABLES}
+    series_rows = np.full((len(SERIES_NAMES), n_rows, n_samples), np.nan)
+    series = dict(zip(SERIES_NAMES, series_rows, strict=True))
     if n_steps == 0:
         return q, series
-    m, g, k_leg, l0 = (
-        params.mass_kg,
-        params.gravity_m_per_s2,
-        params.stiffness_n_per_m,
-        params.leg_length_m,
-    )
+    m, g, k_leg = params.mass_kg, params.gravity_m_per_s2, params.stiffness_n_per_m
     bw, iu = params.body_weight_n, params.impulse_unit_n_s
     rows = np.arange(n_steps)
     apex = np.array([s.apex for s in steps])
@@ -300,39 +305,29 @@ def gait_quantities(
     sampled = [i for i in rows[ok] if steps[i].samples.shape[0] == n_samples]
     if n_samples == 0 or not sampled:
         return q, series
-    sampled_rows = sampled
-    sampled = _as_slice(np.array(sampled_rows))
+    sampled_rows = np.array(sampled)
     y = np.stack([steps[i].samples for i in sampled_rows])
-    out = stance_outputs_stacked(y, np.stack([steps[i].stance_params for i in sampled_rows]))
-    gx, gz, leg = out["grf_x"], out["grf_z"], out["leg_length"]
-    th = y[..., 2]
-    zg = np.array([steps[i].z_ground for i in sampled_rows])[:, None]
-    fxy = foot[sampled]
-    series["com_x_m"][sampled] = y[..., 0] - fxy[:, :1]
-    series["com_z_m"][sampled] = y[..., 1] - zg
-    series["com_xdot_m_per_s"][sampled] = y[..., 3]
-    series["com_zdot_m_per_s"][sampled] = y[..., 4]
-    series["trunk_angle_deg"][sampled] = np.degrees(th)
-    series["grf_x_bw"][sampled] = gx / bw
-    series["grf_z_bw"][sampled] = gz / bw
-    series["hip_torque_nm"][sampled] = out["hip_torque"]
-    series["leg_length_m"][sampled] = leg
-    series["kinetic_energy_j"][sampled] = (
-        0.5 * m * (y[..., 3] ** 2 + y[..., 4] ** 2) + 0.5 * params.inertia_kgm2 * y[..., 5] ** 2
+    p = np.stack([steps[i].stance_params for i in sampled_rows])
+    zg = np.array([steps[i].z_ground for i in sampled_rows], dtype=float)
+    k = len(sampled_rows)
+    peaks = np.full((n_rows, len(PEAK_NAMES)), np.nan)
+    hip_x, hip_z = np.empty((k, n_samples)), np.empty((k, n_samples))
+    grf = np.empty((k, n_samples, 2))
+    # the series (into their rows), the peaks and the VP's lines: one compiled pass
+    stance_series_nb(
+        y, p, sampled_rows, zg, bw, params.hip_to_com_m, series_rows, peaks, hip_x, hip_z, grf
     )
-    series["potential_energy_j"][sampled] = m * g * (y[..., 1] - zg)
-    series["spring_energy_j"][sampled] = 0.5 * k_leg * (l0 - leg) ** 2
-    series["hip_work_cum_j"][sampled] = y[..., 6]
-    series["damper_work_cum_j"][sampled] = y[..., 8]
     if n_samples >= 3:
-        q["peak_grf_z_bw"][sampled] = _refined_max(gz) / bw
-        q["peak_grf_x_bw"][sampled] = _refined_max(np.abs(gx)) / bw
-        q["trunk_excursion_deg"][sampled] = np.degrees(_refined_max(th) + _refined_max(-th))
-        defl = _refined_max(l0 - leg)
+        sampled = _as_slice(sampled_rows)
+        pk = peaks[sampled]
+        q["peak_grf_z_bw"][sampled] = pk[:, 0] / bw
+        q["peak_grf_x_bw"][sampled] = pk[:, 1] / bw
+        q["trunk_excursion_deg"][sampled] = np.degrees(pk[:, 2] + pk[:, 3])
+        defl = pk[:, 4]
         q["leg_deflection_m"][sampled] = defl
         q["spring_energy_max_j"][sampled] = 0.5 * k_leg * defl * defl
         # the package's VP estimator, batched over the steps (the same result as step by step)
-        vp = vp_least_squares_hip_batch(y, gx, gz, fxy, r_hc=params.hip_to_com_m)
+        vp = _vp_of_lines(hip_x, hip_z, grf)
         q["vp_hip_x_m"][sampled] = vp[:, 0]
         q["vp_hip_z_m"][sampled] = vp[:, 1]
     return q, series
