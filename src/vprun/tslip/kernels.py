@@ -254,7 +254,7 @@ def _hip_power(y, p):
     return tau * (y[5] - phid)
 
 
-@register_jitable
+@register_jitable(inline="always")
 def _rhs_terms(y, p):
     """Stance right-hand side ``dy/dt`` (paper eq. EoM) as a tuple of its 10 components.
 
@@ -310,7 +310,7 @@ def stance_events_into(y, p, out):
     out[4] = y[2] - p[13]
 
 
-@register_jitable
+@register_jitable(inline="always")
 def _smooth_rhs_into(y, p, K, row):
     """The right-hand side the fast integrator steps, into row ``row`` of the stage array ``K``:
     the kinked ``max(P_hip, 0)`` left out."""
