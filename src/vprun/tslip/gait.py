@@ -9,6 +9,7 @@ point of the step, is in :mod:`vprun.tslip.base_gait` (importable from here too)
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field
 
@@ -102,6 +103,13 @@ def model_vector(params: TSLIPParams, *, r_vp: float, limits: FallLimits) -> np.
     )
 
 
+@functools.lru_cache(maxsize=64)
+def _model_vector(params: TSLIPParams, r_vp: float, limits: FallLimits) -> np.ndarray:
+    """:func:`model_vector`, kept per model (every step of a gait shares it; the compiled step
+    only reads it)."""
+    return model_vector(params, r_vp=r_vp, limits=limits)
+
+
 def _result(base, stage, reason, stance_status: str, n_rhs, rec, p, times, samples) -> StepResult:
     """The :class:`StepResult` of a compiled step's record (fields the step did not reach keep
     their defaults)."""
@@ -138,6 +146,38 @@ def _result(base, stage, reason, stance_status: str, n_rhs, rec, p, times, sampl
         t_flight_up=v[K.REC_T_UP], next_apex=rec[K.REC_NEXT_APEX], theta_mean=v[K.REC_THETA_MEAN]
     )
     return StepResult("ok", "", **base)
+
+
+def _ok_result(apex, theta_l, r_vp, theta_vp, z_ground, n_rhs, rec, p, times, samples):
+    """:func:`_result` of a step that reached its next apex (every field, positionally: the
+    step-down's hot path)."""
+    v = rec.tolist()
+    return StepResult(
+        "ok",
+        "",
+        apex,
+        theta_l,
+        r_vp,
+        theta_vp,
+        z_ground,
+        v[K.REC_T_DOWN],
+        rec[K.REC_TOUCHDOWN],
+        (v[7], v[8]),
+        v[K.REC_STANCE],
+        rec[K.REC_TAKEOFF],
+        v[K.REC_T_UP],
+        rec[K.REC_NEXT_APEX],
+        v[K.REC_W_HIP],
+        v[K.REC_W_HIP_POS],
+        v[K.REC_W_DAMPER],
+        v[K.REC_THETA_MEAN],
+        v[K.REC_T_GX],
+        rec[K.REC_GX_STATE],
+        times,
+        samples,
+        p,
+        n_rhs,
+    )
 
 
 def step(
@@ -196,7 +236,7 @@ def step(
         float(z_ground),
     )
     base = dict(apex=apex, theta_l=theta_l, r_vp=r_vp, theta_vp=theta_vp, z_ground=z_ground)
-    model = model_vector(params, r_vp=r_vp, limits=limits)
+    model = _model_vector(params, r_vp, limits)
     p = np.empty(K.N_PARAM)
     rec = np.empty(K.N_REC)
     if settings.engine == "fast":
@@ -224,6 +264,10 @@ def step(
             rec,
         )
         check_root_count(n_roots)
+        if stage == K.STAGE_APEX_NEXT:
+            return _ok_result(
+                apex, theta_l, r_vp, theta_vp, z_ground, n_rhs, rec, p, times, samples
+            )
         return _result(base, stage, reason, STATUS.get(status, ""), n_rhs, rec, p, times, samples)
     rec[:] = np.nan
     stage, reason = K.step_prepare_nb(apex, theta_l, theta_vp, z_ground, model, p, rec)
