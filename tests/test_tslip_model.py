@@ -55,8 +55,9 @@ def test_touchdown_time_is_the_exact_quadratic_root_without_trunk_rotation():
     assert t == pytest.approx(math.sqrt(2 * drop / G), rel=1e-14)
 
 
-def test_touchdown_time_is_the_first_root_with_a_spinning_trunk():
-    apex = np.array([0.0, 1.05, -0.2, 5.0, 0.0, 3.0])
+@pytest.mark.parametrize("thetadot", [3.0, 12.0])  # 12 rad/s: r_hc thetadot^2 > g, grid bracket
+def test_touchdown_time_is_the_first_root_with_a_spinning_trunk(thetadot):
+    apex = np.array([0.0, 1.05, -0.2, 5.0, 0.0, thetadot])
     t = touchdown_time(apex, THETA_L, params=PRM, z_ground=0.0)
     td = flight_state(apex, t, g=G)
     _, zf = foot_position(td, THETA_L, params=PRM)

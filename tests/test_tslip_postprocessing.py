@@ -161,3 +161,76 @@ def test_gait_apex_deviations_equal_the_per_apex_definition(steps, n_done):
     got = apex_deviations(run, fixed, l0=1.0, g=9.81)
     assert got.shape == (len(want),)
     np.testing.assert_array_equal(got, np.array(want, dtype=float))
+
+
+def _parabola_max(v):
+    """Largest sample of ``v``, refined by the parabola through it and its neighbours."""
+    i = int(np.argmax(v))
+    if 0 < i < v.size - 1:
+        a, b, c = v[i - 1], v[i], v[i + 1]
+        return b - (a - c) ** 2 / (8.0 * (a - 2.0 * b + c))
+    return v[i]
+
+
+def test_compiled_series_and_peaks_follow_their_definitions(steps):
+    q, series = gait_quantities(steps, PRM)
+    m, g, k_leg, l0 = PRM.mass_kg, PRM.gravity_m_per_s2, PRM.stiffness_n_per_m, PRM.leg_length_m
+    bw = PRM.body_weight_n
+    for k, res in enumerate(steps[:3]):
+        y = res.samples
+        out = stance_outputs(y, res.stance_params)
+        zg = res.z_ground
+        want = {
+            "com_x_m": y[:, 0] - res.foot[0],
+            "com_z_m": y[:, 1] - zg,
+            "com_xdot_m_per_s": y[:, 3],
+            "com_zdot_m_per_s": y[:, 4],
+            "trunk_angle_deg": np.degrees(y[:, 2]),
+            "grf_x_bw": out["grf_x"] / bw,
+            "grf_z_bw": out["grf_z"] / bw,
+            "hip_torque_nm": out["hip_torque"],
+            "leg_length_m": out["leg_length"],
+            "kinetic_energy_j": 0.5 * m * (y[:, 3] ** 2 + y[:, 4] ** 2)
+            + 0.5 * PRM.inertia_kgm2 * y[:, 5] ** 2,
+            "potential_energy_j": m * g * (y[:, 1] - zg),
+            "spring_energy_j": 0.5 * k_leg * (l0 - out["leg_length"]) ** 2,
+            "hip_work_cum_j": y[:, 6],
+            "damper_work_cum_j": y[:, 8],
+        }
+        assert set(want) == set(series)
+        for name, values in want.items():
+            np.testing.assert_allclose(series[name][k], values, rtol=1e-14, atol=0, err_msg=name)
+        defl = _parabola_max(l0 - out["leg_length"])
+        assert q["leg_deflection_m"][k] == pytest.approx(defl, rel=1e-12)
+        assert q["spring_energy_max_j"][k] == pytest.approx(0.5 * k_leg * defl**2, rel=1e-12)
+        assert q["peak_grf_z_bw"][k] == pytest.approx(_parabola_max(out["grf_z"]) / bw, rel=1e-12)
+        assert q["peak_grf_x_bw"][k] == pytest.approx(
+            _parabola_max(np.abs(out["grf_x"])) / bw, rel=1e-12
+        )
+
+
+def test_dataset_of_equals_the_public_constructor():
+    import xarray as xr
+
+    from vprun.tslip.packing import dataset_of
+
+    rng = np.random.default_rng(3)
+    v = {
+        "a": ("step", rng.normal(size=4), {"units": "m", "long_name": "a"}),
+        "s": ("step", np.array(["ok", "fall", "ok", "none"]), {"long_name": "status"}),
+        "series": (("step", "sample"), rng.normal(size=(4, 3)), {"units": "1"}),
+        "scalar": ((), 1.5, {"units": "s"}),
+        "word": ((), "ok", {}),
+        "count": ((), np.int64(-999), {"units": "1"}),
+        "step": ("step", np.arange(-1, 3), {"units": "1", "long_name": "step index"}),
+        "sample": ("sample", np.linspace(0.0, 1.0, 3), {"units": "1"}),
+        "late": ("step", rng.normal(size=4), {}),
+    }
+    got, want = dataset_of(v), xr.Dataset(data_vars=v)
+    xr.testing.assert_identical(got, want)
+    assert list(got.variables) == list(want.variables)
+    assert list(got.dims) == list(want.dims)
+    assert list(got.coords) == list(want.coords)
+    assert list(got.xindexes) == list(want.xindexes)
+    with pytest.raises(ValueError, match="sizes"):
+        dataset_of({**v, "bad": ("step", np.zeros(5), {})})

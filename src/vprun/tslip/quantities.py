@@ -188,22 +188,6 @@ def _as_slice(index: np.ndarray) -> np.ndarray | slice:
     return index
 
 
-def _refined_max(values: np.ndarray) -> np.ndarray:
-    """Row maxima, each interior one refined by the parabola through it and its neighbours."""
-    values = np.atleast_2d(values)
-    n = values.shape[1]
-    i = np.argmax(values, axis=1)
-    rows = np.arange(values.shape[0])
-    b = values[rows, i]
-    inner = (i > 0) & (i < n - 1)
-    a = values[rows, np.clip(i - 1, 0, n - 1)]
-    c = values[rows, np.clip(i + 1, 0, n - 1)]
-    den = a - 2 * b + c
-    ok = inner & (den != 0.0)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        return np.where(ok, b - 0.125 * (a - c) ** 2 / np.where(ok, den, 1.0), b)
-
-
 def _energy(states: np.ndarray, params: TSLIPParams) -> np.ndarray:
     """Kinetic + potential energy (z = 0 datum, J) of states ``(..., 6)``."""
     xd, zd, thd = states[..., 3], states[..., 4], states[..., 5]
