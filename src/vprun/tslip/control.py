@@ -46,7 +46,7 @@ step-down simulation and by the linearised closed-loop return map (:mod:`vprun.s
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 __all__ = [
     "TRUNK_MEASURES",
@@ -285,8 +285,9 @@ def memory_after_step(
     z_ground: float,
 ) -> ControllerMemory:
     """Memory at the next apex after a step from ``apex`` with these controls."""
-    return replace(
-        memory,
+    # every field given: the constructor itself (dataclasses.replace introspects the fields,
+    # a few microseconds per step of a gait)
+    return ControllerMemory(
         theta_l=float(theta_l),
         theta_vp=float(theta_vp),
         xdot_prev=float(apex[3]),
