@@ -19,7 +19,6 @@ from vprun.tslip.kernels import (
     EVENTS,
     N_STATE,
     STATUS,
-    leg_checks_nb,
     stance_events_into,
     stance_nb,
     stance_rhs_into,
@@ -222,17 +221,14 @@ def compile_kernels() -> int:
     """Compile (or load from numba's on-disk cache) every kernel a simulation job uses.
 
     Runs one step of the default model from an apex near the base gait through the fast engine
-    (the compiled step with its stance), with samples and their post-processing, and one stance
-    on its own, so that the workflow's warm-up job (rule ``numba_warmup``) writes the cache
-    before the simulation jobs fan out. Returns the right-hand-side evaluations of that stance.
+    (the compiled step with its stance), with samples and their post-processing, and that
+    stance on its own, so that the workflow's warm-up job (rule ``numba_warmup``) writes the
+    cache before the simulation jobs fan out. Kernels that only tests and analyses call
+    (``stance_outputs``, ``leg_checks_nb``) compile where they are used. Returns the
+    right-hand-side evaluations of the stance.
     """
     from vprun.tslip.gait import step
-    from vprun.tslip.model import (
-        TSLIPParams,
-        stance_outputs,
-        stance_outputs_stacked,
-        touchdown_time,
-    )
+    from vprun.tslip.model import TSLIPParams, touchdown_time
     from vprun.tslip.quantities import gait_quantities
 
     prm = TSLIPParams()
@@ -245,9 +241,7 @@ def compile_kernels() -> int:
     if not res.ok:  # pragma: no cover - a fixed, tested state
         raise RuntimeError(f"warm-up step did not finish: {res.status} {res.reason}")
     gait_quantities([res], prm)
-    p = res.stance_params
-    leg_checks_nb(res.samples[0], p)
-    st = integrate_stance(res.touchdown, p, settings=SolverSettings(), t_max=1.0, n_samples=5)
-    stance_outputs(st.samples, p)
-    stance_outputs_stacked(st.samples[None], p[None])
+    st = integrate_stance(
+        res.touchdown, res.stance_params, settings=SolverSettings(), t_max=1.0, n_samples=5
+    )
     return st.n_rhs
