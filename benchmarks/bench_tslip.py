@@ -16,7 +16,7 @@ Times, in one run:
   max over the six components ``x, z, theta, xdot, zdot, thetadot``; and, as the floor of
   that reference, the same difference between it and the fast engine at 1e-14;
 * the 1-minute load average before and after (the machine is shared; times are the best of
-  several repetitions), and the CPU time (``time.process_time``) beside each wall time: the
+  ``--repeat`` repetitions, recorded as ``repeat``), and the CPU time (``time.process_time``) beside each wall time: the
   whole gait (``engine_cpu_s``, ``baseline_cpu_s``, ``speedup_cpu``) and its two parts, the core
   simulation (``engine_core_s``, ``simulate_stepdown``) and the post-processing
   (``engine_postprocess_s``, ``pack_stepdown``: per-step quantities, the 101-sample series
@@ -233,6 +233,7 @@ def main() -> None:
         "max_apex_difference_fast_vs_reference": dev,
         "steps": len(run.steps),
         "status": run.status,
+        "repeat": args.repeat,
         "load_average_1min_before": round(load_before, 2),
         "load_average_1min_after": round(os.getloadavg()[0], 2),
     }
