@@ -1,10 +1,18 @@
 """Compiled stance kernels and the fast fixed-order adaptive integrator (DOP853).
 
-Why this size (about 900 lines, over the house's ~400): it holds every numba-compiled function
-of the model -- the right-hand side, the GRF and hip-torque geometry, the event functions and
-the DOP853 integrator with its dense output and root finding -- because numba's cache is
-keyed to this one file (see below): split across modules, an edited kernel in one file would
-leave stale compiled code cached for the functions of another that inline it.
+Why this size (about 1,350 lines, over the house's ~400): it holds every numba-compiled
+function of the model -- the right-hand side, the GRF and hip-torque geometry, the event
+functions, the DOP853 integrator with its dense output and root finding, the compiled step
+(apex -> touch-down -> stance -> next apex) and the per-sample post-processing -- because
+numba's cache is keyed to this one file (see below): split across modules, an edited kernel in
+one file would leave stale compiled code cached for the functions of another that inline it.
+
+Speed notes (measured, ``docs/benchmarks.md``): the kernels use ``error_model="numpy"`` (no
+zero-division checks; every division here has a non-zero divisor or is guarded after it), and
+the hot loops make no array views (a row ``K[s]``, a slice copy): each view costs two atomic
+reference-count updates, which were most of the integrator's time. The right-hand side is
+therefore a tuple of scalars (:func:`_rhs_terms`) written into a stage row, and copies are
+element loops.
 
 The right-hand side, the GRF/hip-torque geometry and the event functions are written once in
 plain Python on scalars and marked ``register_jitable``: called from Python they are ordinary

@@ -16,9 +16,11 @@ Definitions (see config/README.md, "Simulation"):
 * VP in the hip-centred frame: least-squares intersection of the GRF lines of the stance samples
   in the non-rotating frame centred at the hip (as the experiment estimates it).
 
-All steps of a gait are processed at once (:func:`gait_quantities`: one compiled call for the
-GRF and leg outputs of every sample, the VP of every step in one batched least-squares call,
-the rest vectorised over steps), so post-processing a gait costs less than simulating it;
+All steps of a gait are processed at once (:func:`gait_quantities`: one compiled pass for the
+series, the peaks and the VP's force lines of every sample
+(:func:`vprun.tslip.kernels.stance_series_nb`), the VP of every step in one batched
+least-squares call, the rest vectorised over steps), so post-processing a gait costs less than
+simulating it;
 :func:`step_quantities` and :func:`stance_series` are its one-step rows.
 """
 
