@@ -5,7 +5,7 @@
 #   make demo   the small config (tests/configs/small.yaml) end to end, a few minutes
 #   make lint   ruff check, ruff format --check, snakefmt --check, snakemake --lint
 #   make slurm-env  add the SLURM executor plugin (environment-lock-slurm.txt) for cluster runs
-#   make numba-cache  compile the TSLIP kernels into the environment's numba cache (run, test, demo do it)
+#   make numba-cache  compile the numba kernels into the environment's numba cache (run, test, demo do it)
 PYTHON ?= python3.11
 VENV   ?= .venv
 BIN     = $(VENV)/bin
@@ -39,14 +39,18 @@ $(SLURM_STAMP): environment-lock-slurm.txt $(STAMP)
 slurm-env: $(SLURM_STAMP)
 
 # The environment's numba cache (<venv>/numba-cache, see workflow/rules/common.smk): the TSLIP kernels
-# compiled once per environment (about 20 CPU-s), so that a clean build of results/ loads them. Refilled
-# when kernels.py changes; `rm -rf $(VENV)/numba-cache` makes every build compile into .numba-cache/.
+# and the synthetic generator's integrator compiled once per environment (about 20 CPU-s), so that a
+# clean build of results/ loads them. Refilled when their source changes; `rm -rf $(VENV)/numba-cache`
+# makes every build compile into .numba-cache/.
 NUMBA_CACHE = $(VENV)/numba-cache
 NUMBA_STAMP = $(NUMBA_CACHE)/.filled
-$(NUMBA_STAMP): src/vprun/tslip/kernels.py $(STAMP)
-	@echo "== compiling the TSLIP kernels into $(NUMBA_CACHE) (numba's cache for every build of this environment)"
+NUMBA_SOURCES = src/vprun/tslip/kernels.py src/vprun/synthetic/dop853.py src/vprun/synthetic/dynamics.py
+NUMBA_FILL = from vprun.tslip.engine import compile_kernels; compile_kernels(); \
+	from vprun.synthetic.dop853 import compile_kernels; compile_kernels()
+$(NUMBA_STAMP): $(NUMBA_SOURCES) $(STAMP)
+	@echo "== compiling the numba kernels into $(NUMBA_CACHE) (numba's cache for every build of this environment)"
 	mkdir -p $(NUMBA_CACHE)
-	NUMBA_CACHE_DIR="$(abspath $(NUMBA_CACHE))" $(BIN)/python -c "from vprun.tslip.engine import compile_kernels; compile_kernels()"
+	NUMBA_CACHE_DIR="$(abspath $(NUMBA_CACHE))" $(BIN)/python -c "$(NUMBA_FILL)"
 	touch $(NUMBA_STAMP)
 
 numba-cache: $(NUMBA_STAMP)

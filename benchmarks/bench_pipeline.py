@@ -18,7 +18,7 @@ Measures, in a temporary copy of the project with the default (paper-scale) conf
 The clean build is measured twice, in two copies, with numba's cache in two states:
 
 * ``cold``: ``NUMBA_CACHE_DIR`` is a new, empty folder of the copy, so the build compiles every
-  numba kernel (the warm-up job compiles the TSLIP kernels, the generator its own);
+  numba kernel (the warm-up job compiles the TSLIP kernels, the generator its integrator);
 * ``env``: the environment's cache (``<venv>/numba-cache``, which ``make`` fills when it installs
   the environment; workflow/rules/common.smk uses it when it exists). The benchmark fills it first
   (untimed, as ``make numba-cache`` does) when it is missing, and says whether it did.
@@ -113,23 +113,31 @@ def _copy(work: Path) -> None:
             shutil.copy2(src, work / item)
 
 
+#: what ``make numba-cache`` compiles: module of the compiled code -> module with compile_kernels()
+NUMBA_KERNELS = {
+    "vprun.tslip.kernels": "vprun.tslip.engine",
+    "vprun.synthetic.dop853": "vprun.synthetic.dop853",
+    "vprun.synthetic.dynamics": "vprun.synthetic.dop853",
+}
+
+
 def fill_env_numba_cache() -> bool:
-    """Compile the TSLIP kernels into the environment's cache, as ``make numba-cache`` does.
+    """Compile the numba kernels into the environment's cache, as ``make numba-cache`` does.
 
     Returns whether it had to (False: the cache was filled, e.g. by ``make``, after the kernels'
-    source last changed). Untimed.
+    sources last changed). Untimed.
     """
     stamp = ENV_NUMBA_CACHE / ".filled"
-    kernels = Path(importlib.util.find_spec("vprun.tslip.kernels").origin)
-    if stamp.is_file() and stamp.stat().st_mtime >= kernels.stat().st_mtime:
+    newest = max(Path(importlib.util.find_spec(m).origin).stat().st_mtime for m in NUMBA_KERNELS)
+    if stamp.is_file() and stamp.stat().st_mtime >= newest:
         return False
     ENV_NUMBA_CACHE.mkdir(parents=True, exist_ok=True)
+    fill = "; ".join(
+        f"from {m} import compile_kernels; compile_kernels()"
+        for m in dict.fromkeys(NUMBA_KERNELS.values())
+    )
     subprocess.run(
-        [
-            sys.executable,
-            "-c",
-            "from vprun.tslip.engine import compile_kernels; compile_kernels()",
-        ],
+        [sys.executable, "-c", fill],
         env=dict(os.environ, NUMBA_CACHE_DIR=str(ENV_NUMBA_CACHE)),
         check=True,
     )
