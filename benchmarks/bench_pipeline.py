@@ -21,9 +21,17 @@ the default config give identical manifests). Writes the figures to
 ``results/benchmarks/pipeline.json`` of this checkout, with the 1-minute load average before and
 after each measurement (the machine is shared). ``docs/benchmarks.md`` keeps the latest figures.
 
+With ``--noop-only DIR`` it measures only the no-op run, in ``DIR`` (a checkout or copy of the
+project whose default build has finished): ``snakemake -c2`` best of ``--repeat`` runs, wall and
+CPU (the Snakemake process and its children), beside the same measurement of a one-rule
+Snakefile whose output exists (Snakemake's own floor in this environment: interpreter, imports,
+one-rule DAG), so that the record says what the project's parse time and DAG add on top. Writes
+``results/benchmarks/noop.json`` unless ``--out`` is given.
+
 Usage::
 
     .venv/bin/python benchmarks/bench_pipeline.py [--twice] [--out FILE]
+    .venv/bin/python benchmarks/bench_pipeline.py --noop-only DIR [--repeat N] [--out FILE]
 """
 
 from __future__ import annotations
@@ -186,12 +194,106 @@ def clean_build_breakdown(work: Path, cpu_log: Path) -> dict:
     }
 
 
+def _slurm_record() -> dict:
+    return {
+        "scontrol_installed": shutil.which("scontrol") is not None,
+        "slurm_executor_plugin_installed": importlib.util.find_spec(
+            "snakemake_executor_plugin_slurm"
+        )
+        is not None,
+    }
+
+
+def _noops(work: Path, repeat: int) -> tuple[list[float], list[float]]:
+    """``repeat`` no-op runs of ``snakemake -c2`` in ``work``: wall and CPU (s) of each."""
+    walls, cpus = [], []
+    for _ in range(repeat):
+        c0 = _cpu_children()
+        walls.append(_snakemake(work))
+        cpus.append(_cpu_children() - c0)
+    return walls, cpus
+
+
+#: A one-rule workflow whose output exists: Snakemake's own no-op floor in this environment.
+FLOOR_SNAKEFILE = """\
+rule all:
+    input:
+        "done.txt"
+
+
+rule done:
+    output:
+        "done.txt"
+    shell:
+        "touch {output}"
+"""
+
+
+def noop_only(work: Path, repeat: int, out: Path) -> None:
+    """No-op runs in the built tree ``work`` beside Snakemake's floor; the record goes to ``out``."""
+    if not (work / "results" / "MANIFEST.sha256").is_file():
+        sys.exit(f"{work} has no results/MANIFEST.sha256: build it first (snakemake -c2)")
+    dry = subprocess.run(
+        [str(BIN / "snakemake"), "-c2", "-n", "--quiet", "rules"],
+        cwd=work,
+        capture_output=True,
+        text=True,
+        env=dict(os.environ, PATH=f"{BIN}{os.pathsep}{os.environ.get('PATH', '')}"),
+    )
+    if "Nothing to be done" not in dry.stdout + dry.stderr:
+        sys.exit(f"{work} is not up to date (snakemake -n has jobs to run):\n{dry.stdout[-2000:]}")
+    loads = {"before_floor": _load()}
+    with tempfile.TemporaryDirectory(prefix="vprun-bench-floor-") as tmp:
+        floor_dir = Path(tmp)
+        (floor_dir / "Snakefile").write_text(FLOOR_SNAKEFILE)
+        _snakemake(floor_dir)  # builds done.txt; the runs below are no-ops
+        floor, floor_cpu = _noops(floor_dir, repeat)
+    loads["before_noop"] = _load()
+    noops, noop_cpu = _noops(work, repeat)
+    loads["after_noop"] = _load()
+    best = min(range(repeat), key=lambda i: noop_cpu[i])
+    best_floor = min(range(repeat), key=lambda i: floor_cpu[i])
+    record = {
+        "date_utc": datetime.datetime.now(datetime.UTC).strftime("%Y-%m-%d %H:%M"),
+        "workdir": str(work),
+        "noop_rerun_s": round(min(noops), 2),
+        "noop_reruns_s": [round(v, 2) for v in noops],
+        "noop_reruns_cpu_s": [round(v, 2) for v in noop_cpu],
+        "noop_rerun_target_s": 2,
+        "floor_noop_s": round(min(floor), 2),
+        "floor_noops_s": [round(v, 2) for v in floor],
+        "floor_noops_cpu_s": [round(v, 2) for v in floor_cpu],
+        # the project's part of a no-op: its CPU beyond the one-rule workflow's (best of each)
+        "project_over_floor_cpu_s": round(noop_cpu[best] - floor_cpu[best_floor], 2),
+        **_slurm_record(),
+        "load_average_1min": loads,
+        "cores": 2,
+        "cpu_count": os.cpu_count(),
+    }
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps(record, indent=2) + "\n")
+    print(json.dumps(record, indent=2))
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--twice", action="store_true", help="a second clean build, manifests compared")
-    ap.add_argument("--out", default=str(ROOT / "results" / "benchmarks" / "pipeline.json"))
+    ap.add_argument(
+        "--out", help="the record (default results/benchmarks/pipeline.json or noop.json)"
+    )
     ap.add_argument("--save-manifest", help="copy the clean build's MANIFEST.sha256 here")
+    ap.add_argument(
+        "--noop-only", metavar="DIR", help="only the no-op runs, in this built project tree"
+    )
+    ap.add_argument("--repeat", type=int, default=3, help="no-op runs (best of them is reported)")
     args = ap.parse_args()
+    bench_dir = ROOT / "results" / "benchmarks"
+    if args.noop_only:
+        noop_only(
+            Path(args.noop_only).resolve(), args.repeat, Path(args.out or bench_dir / "noop.json")
+        )
+        return
+    args.out = args.out or str(bench_dir / "pipeline.json")
     identical = None
     loads = {"before_clean": _load()}
     with tempfile.TemporaryDirectory(prefix="vprun-bench-") as tmp:
@@ -217,11 +319,7 @@ def main() -> None:
                 print("manifests differ:\n" + "\n".join(diff[:40]), file=sys.stderr)
             shutil.rmtree(other)
         loads["before_noop"] = _load()
-        noops, noop_cpu = [], []
-        for _ in range(3):
-            c0 = _cpu_children()
-            noops.append(_snakemake(work))
-            noop_cpu.append(_cpu_children() - c0)
+        noops, noop_cpu = _noops(work, args.repeat)
         loads["after_noop"] = _load()
         cfg = yaml.safe_load((work / "config" / "config.yaml").read_text())
         k_vp = cfg["simulation"]["controller"]["k_vp"]
@@ -243,11 +341,7 @@ def main() -> None:
         "noop_reruns_s": [round(v, 2) for v in noops],
         "noop_reruns_cpu_s": [round(v, 2) for v in noop_cpu],
         "noop_rerun_target_s": 2,
-        "scontrol_installed": shutil.which("scontrol") is not None,
-        "slurm_executor_plugin_installed": importlib.util.find_spec(
-            "snakemake_executor_plugin_slurm"
-        )
-        is not None,
+        **_slurm_record(),
         "load_average_1min": loads,
         "k_vp_rerun_s": round(rerun, 2),
         "k_vp_rerun_cpu_s": round(rerun_cpu, 2),

@@ -1,9 +1,10 @@
 """Validation of the workflow configuration.
 
 The workflow calls :func:`validate_config` at parse time, before any job is
-scheduled. It validates with :func:`snakemake.utils.validate` (JSON Schema
-draft 2020-12, defaults filled in) and turns the first violation into one line
-that names the offending key and what is allowed.
+scheduled. It validates as :func:`snakemake.utils.validate` does (JSON Schema
+draft 2020-12, defaults filled in), with the schema read by libyaml, and turns
+the first violation into one line that names the offending key and what is
+allowed.
 
 Before that, :func:`check_config_files` refuses config files that could run
 code or expand without bound: a file that enables YTE templating
@@ -92,7 +93,8 @@ def check_config_text(text: str, name: str = "<config>") -> None:
         )
     aliases = 0
     try:
-        for event in yaml.parse(text, Loader=yaml.SafeLoader):
+        # libyaml's parser when PyYAML has it (each config file is walked at every snakemake call)
+        for event in yaml.parse(text, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader)):
             if isinstance(event, yaml.AliasEvent):
                 aliases += 1
                 if aliases > MAX_YAML_ALIASES:
@@ -185,27 +187,61 @@ def describe_violation(error) -> str:
     return f"config key '{key}' = {shown}: {message}"
 
 
+def _load_schema(path: str) -> dict:
+    """The schema document (YAML or JSON), read with libyaml's parser when PyYAML has it."""
+    import yaml
+
+    with open(path, encoding="utf-8") as fh:
+        # the schema is read whenever the workflow is parsed (every snakemake call): the C parser
+        # takes a few ms for it, the pure-Python one tens of ms; the constructors are the same
+        return yaml.load(fh, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))  # noqa: S506
+
+
+def _default_filling(validator_class):
+    """``validator_class`` whose ``properties`` keyword also fills in each property's ``default``."""
+    from jsonschema import validators
+
+    validate_properties = validator_class.VALIDATORS["properties"]
+
+    def set_defaults(validator, properties, instance, schema):
+        for name, subschema in properties.items():
+            if "default" in subschema:
+                instance.setdefault(name, subschema["default"])
+        yield from validate_properties(validator, properties, instance, schema)
+
+    return validators.extend(validator_class, {"properties": set_defaults})
+
+
 def validate_config(config: MutableMapping[str, Any], schema_path: str) -> MutableMapping[str, Any]:
     """Validate ``config`` in place against the schema at ``schema_path``.
 
-    Defaults declared in the schema are filled in.
+    Defaults declared in the schema are filled in. The validation is the one
+    :func:`snakemake.utils.validate` does for a dict (JSON Schema draft 2020-12, a ``default`` of
+    a property filled in where the key is absent, the first violation reported, ``$ref`` to other
+    schema files resolved relative to ``schema_path``), with the schema read by libyaml.
 
     Raises
     ------
     ConfigError
         With a message naming the first offending key and what is allowed.
     """
+    from pathlib import Path
+    from urllib.parse import urlparse
+    from urllib.request import url2pathname
+
     import jsonschema
-    from snakemake.exceptions import WorkflowError
-    from snakemake.utils import validate
+    from referencing import Registry, Resource
 
     check_config_size(config)
+    schema = _load_schema(schema_path)
+    # relative $refs resolve against the schema file, never against a remote $id
+    schema["$id"] = Path(schema_path).resolve().as_uri()
+    registry = Registry(
+        retrieve=lambda uri: Resource.from_contents(_load_schema(url2pathname(urlparse(uri).path)))
+    ).with_resource(uri=schema["$id"], resource=Resource.from_contents(schema))
+    validator = _default_filling(jsonschema.Draft202012Validator)(schema, registry=registry)
     try:
-        validate(config, schema_path)
-    except WorkflowError as exc:
-        # snakemake wraps the jsonschema error while handling it: it is the context.
-        cause = exc.__context__ if isinstance(exc.__context__, jsonschema.ValidationError) else None
-        if cause is None:
-            raise
-        raise ConfigError("invalid configuration: " + describe_violation(cause)) from None
+        validator.validate(config)
+    except jsonschema.ValidationError as exc:
+        raise ConfigError("invalid configuration: " + describe_violation(exc)) from None
     return config

@@ -108,8 +108,21 @@ from snakemake.io import apply_wildcards as _apply_wildcards
 
 
 def _dag_outputs(targets):
-    """Every output under results/ of the jobs that make ``targets`` (static inputs followed)."""
+    """Every output under results/ of the jobs that make ``targets`` (static inputs followed).
+
+    A path is made by the first rule (in the order of the workflow) with a product that matches it,
+    as Rule.is_producer() decides; products without wildcards are looked up by name (one dict
+    instead of a pattern per product: the generator alone has 500 outputs; such a path has no
+    wildcards), only those with wildcards matched as patterns.
+    """
     rules_ = [r for r in workflow.rules if r.name not in ("all", "manifest")]
+    static, patterns = {}, []  # path -> index of its first rule; (index, product) with wildcards
+    for index, r in enumerate(rules_):
+        for product in r.products():
+            if product.contains_wildcard():
+                patterns.append((index, product))
+            else:
+                static.setdefault(str(product), index)
     seen, outputs, queue = set(), set(), [str(t) for t in targets]
     while queue:
         path = queue.pop()
@@ -118,13 +131,20 @@ def _dag_outputs(targets):
         if path in seen or path in outputs:
             continue
         seen.add(path)
-        for r in rules_:
-            if not r.is_producer(path):
-                continue
+        first, wildcards = static.get(path, len(rules_)), {}
+        for index, product in patterns:
+            if index >= first:
+                break
+            if product.match(path):
+                first, wildcards = index, None
+                break
+        if first == len(rules_):
+            continue
+        r = rules_[first]
+        if wildcards is None:  # a pattern matched (a name of the rule's own has no wildcards)
             wildcards = r.get_wildcards(path)
-            outputs.update(_apply_wildcards(str(o), wildcards) for o in r.output)
-            queue.extend(_apply_wildcards(str(i), wildcards) for i in r.input if isinstance(i, str))
-            break
+        outputs.update(_apply_wildcards(str(o), wildcards) for o in r.output)
+        queue.extend(_apply_wildcards(str(i), wildcards) for i in r.input if isinstance(i, str))
     return sorted(o for o in outputs if o.startswith("results/") and o != "results/MANIFEST.sha256")
 
 

@@ -12,10 +12,6 @@
 # and one `snakemake -c2` downloads, adapts and analyses (SUBJECTS stays empty at parse time).
 
 
-from vprun.io.dataset import DatasetError as _DatasetError
-from vprun.io.dataset import check_dataset as _check_dataset
-from vprun.io.dataset import validate_tables as _validate_tables
-
 TRIAL_SHEET = "results/data/trial_sheet.csv"
 DATA_MANIFEST = "results/data/dataset_manifest.csv"
 DATA_SOURCE = config["data"]["source"]
@@ -52,6 +48,11 @@ if DATA_SOURCE == "synthetic":
             "../scripts/data_generate_synthetic.py"
 
 elif DATA_SOURCE == "local":
+    # imported here: vprun.io.dataset loads pandas, which the other sources do not need at parse time
+    from vprun.io.dataset import DatasetError as _DatasetError
+    from vprun.io.dataset import check_dataset as _check_dataset
+    from vprun.io.dataset import validate_tables as _validate_tables
+
     DATASET_DIR = str(config["data"]["local_path"]).rstrip("/")
     try:
         # A trial file listed in trials.csv but missing is not fatal: the trial sheet marks it

@@ -3,7 +3,8 @@
 # sweep) are in studies.smk; the definitions below are shared with it.
 # Every rule gets only the keys of config["simulation"] it uses, so a changed simulation key reruns
 # only the simulation jobs that depend on it (e.g. a new sweep value reruns no step-down job).
-from vprun.studies.maps import MAPS
+# Parse time imports only settings modules (no numba, scipy or xarray: every snakemake call pays them).
+from vprun.studies.settings import MAPS
 from vprun.studies.sweep import SweepSettings, chunk_points
 
 SIM = config["simulation"]

@@ -2,10 +2,12 @@
 
 :mod:`.claims` reads the registry, :mod:`.evaluate` computes our number and a status per claim,
 :mod:`.render` writes the CSV, Markdown, LaTeX and HTML renderings.
+
+:mod:`.evaluate` (numpy, pandas, xarray) is imported on first use of one of its names here, so that
+the workflow reads the registry and :data:`PAPER_FIGURES` at parse time without loading them.
 """
 
 from vprun.reproduction.claims import SECTIONS, Claim, ClaimsError, load_claims
-from vprun.reproduction.evaluate import STATUSES, evaluate_claims, summary_line
 
 __all__ = [
     "SECTIONS",
@@ -41,3 +43,14 @@ PAPER_FIGURES: dict[str, str] = {
     "sim_kvp_scan": "Not a paper figure: vprun's scan of the VP-angle controller (recovery per gain)",
     "sim_sweep": "Not a paper figure: vprun's parameter sweep (recovery per drop and gain)",
 }
+
+
+_EVALUATE_NAMES = ("STATUSES", "evaluate_claims", "summary_line")
+
+
+def __getattr__(name: str):
+    if name in _EVALUATE_NAMES:
+        from vprun.reproduction import evaluate
+
+        return getattr(evaluate, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

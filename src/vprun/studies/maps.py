@@ -30,18 +30,13 @@ from vprun.settings import (
     StepdownSettings,
 )
 from vprun.studies.controller import run_gait
+from vprun.studies.settings import MAPS
 from vprun.tslip.configure import solve_model_base_gait
 from vprun.tslip.gait import BaseGait
 from vprun.tslip.recovery import recovery_measure
 
 __all__ = ["MAPS", "map_axes", "map_part_points", "run_map_part", "combine_maps"]
 
-#: map name -> (first axis, second axis)
-MAPS = {
-    "drop_radius": ("dz_m", "r_vp_m"),
-    "drop_share": ("dz_m", "k_xdot0_share"),
-    "kvp_kxdot": ("k_vp", "k_xdot"),
-}
 _AXIS_ATTRS = {
     "dz_m": {"units": "m", "long_name": "step-down height"},
     "r_vp_m": {"units": "m", "long_name": "VP radius below the CoM"},

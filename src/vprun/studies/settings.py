@@ -13,6 +13,7 @@ from vprun._sections import section_of as _section
 from vprun.studies.sweep import SweepSettings
 
 __all__ = [
+    "MAPS",
     "ClaimsSettings",
     "FloquetSettings",
     "KvpScanSettings",
@@ -103,6 +104,16 @@ class FloquetSettings:
     @classmethod
     def from_config(cls, floquet: Mapping[str, Any]) -> FloquetSettings:
         return _section(cls, floquet, "simulation.floquet")
+
+
+#: The stability maps (:mod:`vprun.studies.maps`): map name -> (first axis, second axis), each axis a
+#: field of :class:`StabilityMapSettings`. Here, not in the maps module, so that the workflow can
+#: name the map jobs at parse time without importing the model.
+MAPS = {
+    "drop_radius": ("dz_m", "r_vp_m"),
+    "drop_share": ("dz_m", "k_xdot0_share"),
+    "kvp_kxdot": ("k_vp", "k_xdot"),
+}
 
 
 @dataclass(frozen=True)
