@@ -214,7 +214,9 @@ def _noops(work: Path, repeat: int) -> tuple[list[float], list[float]]:
     return walls, cpus
 
 
-#: A one-rule workflow whose output exists: Snakemake's own no-op floor in this environment.
+#: A one-rule workflow whose output exists: Snakemake's own no-op floor in this environment. Its
+#: one param makes Snakemake check the params rerun trigger, for which it imports pandas when pandas
+#: is installed (``Persistence._serialize_param``), as it does for the project's rules.
 FLOOR_SNAKEFILE = """\
 rule all:
     input:
@@ -224,6 +226,8 @@ rule all:
 rule done:
     output:
         "done.txt"
+    params:
+        n=1
     shell:
         "touch {output}"
 """

@@ -230,7 +230,7 @@ def validate_config(config: MutableMapping[str, Any], schema_path: str) -> Mutab
     from urllib.request import url2pathname
 
     import jsonschema
-    from referencing import Registry, Resource
+    from referencing import Registry, Resource  # jsonschema's reference resolver (its dependency)
 
     check_config_size(config)
     schema = _load_schema(schema_path)
