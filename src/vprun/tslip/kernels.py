@@ -1,10 +1,18 @@
 """Compiled stance kernels and the fast fixed-order adaptive integrator (DOP853).
 
-Why this size (about 900 lines, over the house's ~400): it holds every numba-compiled function
-of the model -- the right-hand side, the GRF and hip-torque geometry, the event functions and
-the DOP853 integrator with its dense output and root finding -- because numba's cache is
-keyed to this one file (see below): split across modules, an edited kernel in one file would
-leave stale compiled code cached for the functions of another that inline it.
+Why this size (about 1,350 lines, over the house's ~400): it holds every numba-compiled
+function of the model -- the right-hand side, the GRF and hip-torque geometry, the event
+functions, the DOP853 integrator with its dense output and root finding, the compiled step
+(apex -> touch-down -> stance -> next apex) and the per-sample post-processing -- because
+numba's cache is keyed to this one file (see below): split across modules, an edited kernel in
+one file would leave stale compiled code cached for the functions of another that inline it.
+
+Speed notes (measured, ``docs/benchmarks.md``): the kernels use ``error_model="numpy"`` (no
+zero-division checks; every division here has a non-zero divisor or is guarded after it), and
+the hot loops make no array views (a row ``K[s]``, a slice copy): each view costs two atomic
+reference-count updates, which were most of the integrator's time. The right-hand side is
+therefore a tuple of scalars (:func:`_rhs_terms`) written into a stage row, and copies are
+element loops.
 
 The right-hand side, the GRF/hip-torque geometry and the event functions are written once in
 plain Python on scalars and marked ``register_jitable``: called from Python they are ordinary
@@ -75,6 +83,13 @@ __all__ = [
     "stance_nb",
     "touchdown_root_nb",
     "leg_checks_nb",
+    "STEP_REASONS",
+    "MODEL_NAMES",
+    "N_REC",
+    "touchdown_time_nb",
+    "step_prepare_nb",
+    "step_finish_nb",
+    "step_nb",
 ]
 
 N_STATE = 10
@@ -247,6 +262,33 @@ def _hip_power(y, p):
     return tau * (y[5] - phid)
 
 
+@register_jitable(inline="always")
+def _rhs_terms(y, p):
+    """Stance right-hand side ``dy/dt`` (paper eq. EoM) as a tuple of its 10 components.
+
+    A tuple of scalars, not an array: the compiled integrator writes it into a row of its
+    stage array without making an array view per stage (each view costs two atomic
+    reference-count operations, which were most of the integrator's time).
+    """
+    m, J, c, l0, g = p[0], p[1], p[3], p[4], p[6]
+    xf, zf = p[9], p[10]
+    ll, ld, fa, gx, gz, tau, phid, uw = _leg_and_grf(y, p)
+    php = tau * (y[5] - phid)
+    return (
+        y[3],
+        y[4],
+        y[5],
+        gx / m,
+        gz / m - g,
+        # J thetaddot = (F - C) x G: the GRF acting at the foot, carried by the massless leg
+        ((xf - y[0]) * gz - (zf - y[1]) * gx) / J,
+        php,
+        php if php > 0.0 else 0.0,
+        c * (l0 - ll) * ld * ld,
+        y[2],
+    )
+
+
 @register_jitable
 def stance_rhs_into(y, p, out):
     """Stance right-hand side ``dy/dt`` (paper eq. EoM) written into ``out``.
@@ -260,21 +302,9 @@ def stance_rhs_into(y, p, out):
     out : array (10,)
         Receives the derivative.
     """
-    m, J, c, l0, g = p[0], p[1], p[3], p[4], p[6]
-    xf, zf = p[9], p[10]
-    ll, ld, fa, gx, gz, tau, phid, uw = _leg_and_grf(y, p)
-    out[0] = y[3]
-    out[1] = y[4]
-    out[2] = y[5]
-    out[3] = gx / m
-    out[4] = gz / m - g
-    # J thetaddot = (F - C) x G: the GRF acting at the foot, carried by the massless leg
-    out[5] = ((xf - y[0]) * gz - (zf - y[1]) * gx) / J
-    php = tau * (y[5] - phid)
-    out[6] = php
-    out[7] = php if php > 0.0 else 0.0
-    out[8] = c * (l0 - ll) * ld * ld
-    out[9] = y[2]
+    (out[0], out[1], out[2], out[3], out[4], out[5], out[6], out[7], out[8], out[9]) = _rhs_terms(
+        y, p
+    )
 
 
 @register_jitable
@@ -288,14 +318,24 @@ def stance_events_into(y, p, out):
     out[4] = y[2] - p[13]
 
 
-@register_jitable
-def _smooth_rhs_into(y, p, out):
-    """The right-hand side the fast integrator steps: the kinked ``max(P_hip, 0)`` left out."""
-    stance_rhs_into(y, p, out)
-    out[W_HIP_POS] = 0.0
+@register_jitable(inline="always")
+def _smooth_rhs_into(y, p, K, row):
+    """The right-hand side the fast integrator steps, into row ``row`` of the stage array ``K``:
+    the kinked ``max(P_hip, 0)`` left out."""
+    d0, d1, d2, d3, d4, d5, d6, d7, d8, d9 = _rhs_terms(y, p)
+    K[row, 0] = d0
+    K[row, 1] = d1
+    K[row, 2] = d2
+    K[row, 3] = d3
+    K[row, 4] = d4
+    K[row, 5] = d5
+    K[row, 6] = d6
+    K[row, W_HIP_POS] = 0.0
+    K[row, 8] = d8
+    K[row, 9] = d9
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _rk_step(y, h, p, K, y_new, tmp):
     """One DOP853 step of size ``h`` from ``y`` (``K[0]`` must hold f(y)); fills K[1:13]."""
     for s in range(1, N_STAGES):
@@ -309,7 +349,7 @@ def _rk_step(y, h, p, K, y_new, tmp):
                 tmp[i] += K[j, i] * a
         for i in range(N_STATE):
             tmp[i] = y[i] + h * tmp[i]
-        _smooth_rhs_into(tmp, p, K[s])
+        _smooth_rhs_into(tmp, p, K, s)
     for i in range(N_STATE):
         tmp[i] = 0.0
     for j in range(N_STAGES):
@@ -320,10 +360,10 @@ def _rk_step(y, h, p, K, y_new, tmp):
             tmp[i] += K[j, i] * b
     for i in range(N_STATE):
         y_new[i] = y[i] + h * tmp[i]
-    _smooth_rhs_into(y_new, p, K[N_STAGES])
+    _smooth_rhs_into(y_new, p, K, N_STAGES)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _error_norm(K, h, y, y_new, rtol, atol):
     """scipy's DOP853 error norm over the stepped components (all but ``W_HIP_POS``)."""
     e5 = 0.0
@@ -344,7 +384,7 @@ def _error_norm(K, h, y, y_new, rtol, atol):
     return abs(h) * e5 / math.sqrt((e5 + E3_WEIGHT * e3) * (N_STATE - 1))
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _dense_coefficients(y, y_new, h, p, K, F, tmp):
     """DOP853's continuous extension of one step (``scipy ... rk.Dop853DenseOutput``).
 
@@ -362,7 +402,7 @@ def _dense_coefficients(y, y_new, h, p, K, F, tmp):
                 tmp[i] += K[j, i] * a
         for i in range(N_STATE):
             tmp[i] = y[i] + h * tmp[i]
-        _smooth_rhs_into(tmp, p, K[N_STAGES + 1 + s])
+        _smooth_rhs_into(tmp, p, K, N_STAGES + 1 + s)
     for i in range(N_STATE):
         dy = y_new[i] - y[i]
         F[0, i] = dy
@@ -381,7 +421,7 @@ def _dense_coefficients(y, y_new, h, p, K, F, tmp):
             F[3 + r, i] *= h
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _dense_eval(F, y_old, x, out):
     """State at the normalised time ``x`` in [0, 1] of a step (coefficients ``F``)."""
     for i in range(N_STATE):
@@ -395,7 +435,7 @@ def _dense_eval(F, y_old, x, out):
         out[i] = acc + y_old[i]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _event_value(j, y, p, ev):
     """Event function ``j`` (``-1``: the hip power) at ``y``."""
     if j < 0:
@@ -404,7 +444,7 @@ def _event_value(j, y, p, ev):
     return ev[j]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _locate_dense(F, y_old, p, j, x_lo, x_hi, f_lo, f_hi, ys, ev):
     """Root of event ``j`` in ``(x_lo, x_hi]`` on the dense output (Illinois regula falsi).
 
@@ -437,7 +477,7 @@ def _locate_dense(F, y_old, p, j, x_lo, x_hi, f_lo, f_hi, ys, ev):
     return b
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _polish_event(y, h_root, p, K, j, y_out, tmp, ev):
     """State at an event located on the dense output, at integrator precision.
 
@@ -463,7 +503,7 @@ def _polish_event(y, h_root, p, K, j, y_out, tmp, ev):
     return dt
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _hermite_dip(p0, p1, w0, w1, h):
     """Where the hip power may dip through zero and back inside one step (or -1).
 
@@ -487,7 +527,7 @@ def _hermite_dip(p0, p1, w0, w1, h):
     return -1.0
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def integrate_stance_nb(
     y0, p, rtol, atol, t_max, h_init, max_steps, node_t, node_y, node_k, root_t, root_w
 ):
@@ -552,7 +592,7 @@ def integrate_stance_nb(
     crossed = np.zeros(N_EVENTS, dtype=np.bool_)
     y_gx = np.full(n, np.nan)
     t_gx = np.nan
-    _smooth_rhs_into(y, p, K[0])
+    _smooth_rhs_into(y, p, K, 0)
     n_rhs = 1
     stance_events_into(y, p, ev_old)
     ev_old[
@@ -674,13 +714,17 @@ def integrate_stance_nb(
                     root_t[n_roots] = t + xr * h
                     root_w[n_roots] = ys[W_HIP]
                     n_roots += 1
-        node_k[n_nodes - 1, :, :] = K[: N_STAGES + 1]
+        for s in range(N_STAGES + 1):  # element loops: a slice copy makes array views
+            for i in range(n):
+                node_k[n_nodes - 1, s, i] = K[s, i]
         node_t[n_nodes] = t + h
-        node_y[n_nodes, :] = y_new
+        for i in range(n):
+            node_y[n_nodes, i] = y_new[i]
         if best_j >= 0:
             node_y[n_nodes, W_HIP_POS] = math.nan  # past the end of the stance
             n_nodes += 1
-            K_loc[0, :] = K[0, :]
+            for i in range(n):
+                K_loc[0, i] = K[0, i]
             dt = _polish_event(y, x_end * h, p, K_loc, best_j, y_end, tmp, ev)
             n_rhs += N_STAGES
             y_end[W_HIP_POS] = w_pos_done + (y_end[W_HIP] - w_switch if positive else 0.0)
@@ -696,11 +740,13 @@ def integrate_stance_nb(
                 positive_first,
             )
         t += h
-        y[:] = y_new
+        for i in range(n):
+            y[i] = y_new[i]
         y[W_HIP_POS] = w_pos_done + (y[W_HIP] - w_switch if positive else 0.0)
         node_y[n_nodes, W_HIP_POS] = y[W_HIP_POS]
         n_nodes += 1
-        K[0, :] = K[N_STAGES, :]
+        for i in range(n):
+            K[0, i] = K[N_STAGES, i]
         for j in range(N_EVENTS):
             ev_old[j] = ev_new[j]
         if t > t_max:
@@ -719,7 +765,7 @@ def integrate_stance_nb(
         h *= factor
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def positive_work_at(times, w_hip, root_t, root_w, n_roots, positive_first, out):
     """Positive hip work (J) at ``times`` (ascending) from the net hip work ``w_hip`` there.
 
@@ -742,7 +788,7 @@ def positive_work_at(times, w_hip, root_t, root_w, n_roots, positive_first, out)
         out[i] = done + (w_hip[i] - w_switch if positive else 0.0)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def sample_stance_nb(node_t, node_y, node_k, n_nodes, p, times, out):
     """States at ``times`` (ascending, within the stance) by DOP853's dense output.
 
@@ -755,26 +801,35 @@ def sample_stance_nb(node_t, node_y, node_k, n_nodes, p, times, out):
     K = np.empty((N_STAGES_EXTENDED, n))
     F = np.empty((INTERPOLATOR_POWER, n))
     tmp = np.empty(n)
+    y_a = np.empty(n)
+    y_b = np.empty(n)
+    ys = np.empty(n)
     idx = -1
     n_rhs = 0
     seg = 0
+    # element loops, not row views: each array view costs two atomic reference-count updates
     for k in range(times.size):
         ts = times[k]
         while seg + 2 < n_nodes and node_t[seg + 1] <= ts:
             seg += 1
         if seg != idx:
             idx = seg
-            K[: N_STAGES + 1, :] = node_k[idx]
-            _dense_coefficients(
-                node_y[idx], node_y[idx + 1], node_t[idx + 1] - node_t[idx], p, K, F, tmp
-            )
+            for s in range(N_STAGES + 1):
+                for i in range(n):
+                    K[s, i] = node_k[idx, s, i]
+            for i in range(n):
+                y_a[i] = node_y[idx, i]
+                y_b[i] = node_y[idx + 1, i]
+            _dense_coefficients(y_a, y_b, node_t[idx + 1] - node_t[idx], p, K, F, tmp)
             n_rhs += 3
         x = (ts - node_t[idx]) / (node_t[idx + 1] - node_t[idx])
-        _dense_eval(F, node_y[idx], x, out[k])
+        _dense_eval(F, y_a, x, ys)
+        for i in range(n):
+            out[k, i] = ys[i]
     return n_rhs
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def stance_outputs_nb(y, p, out):
     """Per-row ``_leg_and_grf`` of stance states ``y`` (n, 10) into ``out`` (n, 8)."""
     for i in range(y.shape[0]):
@@ -789,14 +844,14 @@ def stance_outputs_nb(y, p, out):
         out[i, 7] = uw
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def stance_outputs_stacked_nb(y, p, out):
     """:func:`stance_outputs_nb` for stacked steps: ``y`` (k, n, 10), ``p`` (k, 16), ``out`` (k, n, 8)."""
     for s in range(y.shape[0]):
         stance_outputs_nb(y[s], p[s], out[s])
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def leg_checks_nb(y, p):
     """Leg speed (m/s) and the projection of foot -> VP on the leg (m) at a stance state.
 
@@ -814,7 +869,7 @@ def _foot_height(t, z0, zd0, g, rhc, th0, thd, offset):
     return z0 + zd0 * t - 0.5 * g * t * t - rhc * math.cos(th0 + thd * t) - offset
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def touchdown_root_nb(lo, hi, z0, zd0, g, rhc, th0, thd, offset, xtol, rtol, maxiter):
     """Root of :func:`_foot_height` in ``[lo, hi]`` by Brent's method.
 
@@ -880,7 +935,7 @@ def touchdown_root_nb(lo, hi, z0, zd0, g, rhc, th0, thd, offset, xtol, rtol, max
 
 
 # ----------------------------------------------------------------------------- one call per stance
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def stance_nb(
     y0,
     p,
@@ -919,3 +974,378 @@ def stance_nb(
         )
         samples[m - 1, W_HIP_POS] = y_end[W_HIP_POS]
     return status, t_end, y_end, t_gx, y_gx, n_rhs, n_roots
+
+
+# ----------------------------------------------------------------------------- one call per step
+#: Why a step ends before its next apex (``""``: it reached it), by code: the checks at apex and
+#: at touch-down and the take-off check of :func:`vprun.tslip.gait.step`, in the order it makes
+#: them. A stance that ends without take-off reports the stance status (:data:`STATUS`) instead.
+STEP_REASONS = (
+    "",
+    "non_finite_state",
+    "com_too_low",
+    "trunk_forward_limit",
+    "trunk_backward_limit",
+    "impossible_leg_angle",
+    "leg_below_ground_at_apex",
+    "leg_not_compressing_at_touchdown",
+    "grf_undefined",
+    "no_apex_after_takeoff",
+)
+_SR = {name: code for code, name in enumerate(STEP_REASONS)}
+_SR_NON_FINITE_STATE = _SR["non_finite_state"]
+_SR_COM_TOO_LOW = _SR["com_too_low"]
+_SR_TRUNK_FORWARD_LIMIT = _SR["trunk_forward_limit"]
+_SR_TRUNK_BACKWARD_LIMIT = _SR["trunk_backward_limit"]
+_SR_IMPOSSIBLE_LEG_ANGLE = _SR["impossible_leg_angle"]
+_SR_LEG_BELOW_GROUND_AT_APEX = _SR["leg_below_ground_at_apex"]
+_SR_LEG_NOT_COMPRESSING_AT_TOUCHDOWN = _SR["leg_not_compressing_at_touchdown"]
+_SR_GRF_UNDEFINED = _SR["grf_undefined"]
+_SR_NO_APEX_AFTER_TAKEOFF = _SR["no_apex_after_takeoff"]
+#: How far a step got: at apex, at touch-down (flight down and leg placed), after the stance
+#: integration, at take-off, at the next apex.
+STAGE_APEX, STAGE_TOUCHDOWN, STAGE_STANCE, STAGE_TAKEOFF, STAGE_APEX_NEXT = 0, 1, 2, 3, 4
+#: Layout of the model vector of :func:`step_prepare_nb` (:func:`vprun.tslip.gait.model_vector`):
+#: the first seven entries of :data:`PARAM_NAMES`, the VP radius (m), the lowest CoM height
+#: above the ground (m), the largest trunk angle (rad) and the longest stance (s).
+MODEL_NAMES = PARAM_NAMES[:7] + ("r_vp", "min_com_height", "theta_max", "t_max")
+#: Layout of a step's record (:func:`step_nb`; times in s from the step's start apex, states
+#: ``x, z, theta, xdot, zdot, thetadot``): slices and positions.
+REC_T_DOWN = 0
+REC_TOUCHDOWN = slice(1, 7)
+REC_FOOT = slice(7, 9)
+REC_STANCE = 9
+REC_TAKEOFF = slice(10, 16)
+REC_T_UP = 16
+REC_NEXT_APEX = slice(17, 23)
+REC_W_HIP, REC_W_HIP_POS, REC_W_DAMPER, REC_THETA_MEAN, REC_T_GX = 23, 24, 25, 26, 27
+REC_GX_STATE = slice(28, 34)
+N_REC = 34
+_EPS = float(np.finfo(np.float64).eps)
+
+
+@register_jitable
+def _apex_foot_height(t, z0, zd0, g, rhc, th0, thd, l0_sl, z_ground):
+    """Foot height above ``z_ground`` (m) at time ``t`` of a flight from apex, leg held at rest
+    length (``l0_sl = l0 sin(theta_L)``); the association of :func:`touchdown_time_nb`'s checks."""
+    return z0 + zd0 * t - 0.5 * g * t * t - rhc * math.cos(th0 + thd * t) - l0_sl - z_ground
+
+
+@njit(cache=True, error_model="numpy")
+def touchdown_time_nb(z0, th0, zd0, thd, theta_l, g, rhc, l0, z_ground):
+    """Time (s) from apex to touch-down, NaN if the foot is not above the ground at apex.
+
+    The first root of the foot height after apex by Brent's method (:func:`touchdown_root_nb`)
+    on a bracket that provably holds it: the foot height is concave in ``t`` while
+    ``r_hc thetadot^2 < g``; otherwise the bracket is searched on a grid of 2049 points for
+    the first sign change (see :func:`vprun.tslip.model.touchdown_time`).
+    """
+    sl = math.sin(theta_l)
+    l0_sl = l0 * sl
+    f0 = _apex_foot_height(0.0, z0, zd0, g, rhc, th0, thd, l0_sl, z_ground)
+    if not f0 > 0.0:
+        return math.nan
+    # beyond t_hi the CoM bound z(t) + r_hc - l0 sin(theta_L) is below the ground
+    reach = z0 + rhc - l0_sl - z_ground
+    t_hi = (zd0 + math.sqrt(zd0 * zd0 + 2.0 * g * max(reach, 0.0))) / g * (1 + 1e-12) + 1e-12
+    lo, hi = 0.0, t_hi
+    if not rhc * thd * thd < g:  # a trunk spinning faster than ~10 rad/s
+        n = 2049
+        step = t_hi / (n - 1)
+        prev = 0.0
+        for i in range(n):
+            t = i * step if i < n - 1 else t_hi  # as numpy.linspace(0, t_hi, n)
+            if _apex_foot_height(t, z0, zd0, g, rhc, th0, thd, l0_sl, z_ground) <= 0.0:
+                lo, hi = (prev, t) if i > 0 else (t, t)
+                break
+            prev = t
+    return touchdown_root_nb(
+        lo, hi, z0, zd0, g, rhc, th0, thd, l0_sl + z_ground, 1e-16, 4 * _EPS, 200
+    )
+
+
+@register_jitable
+def flight_into(state, t, g, out):
+    """Closed-form flight: ``out`` = state ``(x, z, theta, xdot, zdot, thetadot)`` after ``t`` (s)."""
+    x, z, th, xd, zd, thd = state[0], state[1], state[2], state[3], state[4], state[5]
+    out[0] = x + xd * t
+    out[1] = z + zd * t - 0.5 * g * t * t
+    out[2] = th + thd * t
+    out[3] = xd
+    out[4] = zd - g * t
+    out[5] = thd
+
+
+@register_jitable
+def _theta_integral(state, t):
+    """``int_0^t theta dt`` (rad s) over a flight of duration ``t`` from ``state``."""
+    return state[2] * t + 0.5 * state[5] * t * t
+
+
+@njit(cache=True, error_model="numpy")
+def step_prepare_nb(apex, theta_l, theta_vp, z_ground, model, p, rec):
+    """A step from apex to touch-down: the checks at apex, the flight down and the leg placed.
+
+    Parameters
+    ----------
+    apex : array (6,)
+        Start apex ``(x, z, theta, xdot, zdot, thetadot)`` (m, rad, m/s, rad/s).
+    theta_l, theta_vp, z_ground : float
+        Leg angle at touch-down (rad), VP angle (rad), ground height of the contact (m).
+    model : array (11,)
+        :data:`MODEL_NAMES`.
+    p : array (16,)
+        Receives the stance parameter vector (:data:`PARAM_NAMES`).
+    rec : array (N_REC,)
+        Receives the touch-down part of the step's record (time, state, foot).
+
+    Returns
+    -------
+    stage, reason : int
+        :data:`STAGE_TOUCHDOWN` and 0 if the stance can start, else the stage reached and the
+        code in :data:`STEP_REASONS`.
+    """
+    finite = math.isfinite(theta_l) and math.isfinite(theta_vp)
+    for i in range(6):
+        finite = finite and math.isfinite(apex[i])
+    if not finite:
+        return STAGE_APEX, _SR_NON_FINITE_STATE
+    g, rhc, l0 = model[6], model[5], model[4]
+    if apex[1] - z_ground < model[8]:
+        return STAGE_APEX, _SR_COM_TOO_LOW
+    if abs(apex[2]) > model[9]:
+        if apex[2] < 0:
+            return STAGE_APEX, _SR_TRUNK_FORWARD_LIMIT
+        return STAGE_APEX, _SR_TRUNK_BACKWARD_LIMIT
+    if not 0.0 < theta_l < math.pi:
+        return STAGE_APEX, _SR_IMPOSSIBLE_LEG_ANGLE
+    t_td = touchdown_time_nb(apex[1], apex[2], apex[4], apex[5], theta_l, g, rhc, l0, z_ground)
+    if math.isnan(t_td):
+        return STAGE_APEX, _SR_LEG_BELOW_GROUND_AT_APEX
+    rec[REC_T_DOWN] = t_td
+    td = rec[REC_TOUCHDOWN]
+    flight_into(apex, t_td, g, td)
+    xf = td[0] + rhc * math.sin(td[2]) + l0 * math.cos(theta_l)
+    zf = td[1] - rhc * math.cos(td[2]) - l0 * math.sin(theta_l)
+    rec[7] = xf
+    rec[8] = zf
+    r_vp = model[7]
+    for i in range(7):
+        p[i] = model[i]
+    p[7] = r_vp
+    p[8] = theta_vp
+    p[9] = xf
+    p[10] = zf
+    p[11] = 1.0
+    p[12] = zf + model[8]
+    p[13] = model[9]
+    p[14] = -r_vp * math.sin(theta_vp)
+    p[15] = r_vp * math.cos(theta_vp)
+    y0 = np.zeros(N_STATE)
+    y0[:6] = td
+    ll, ld, fa, gx, gz, tau, phid, uw = _leg_and_grf(y0, p)
+    if not ld < 0.0:
+        return STAGE_TOUCHDOWN, _SR_LEG_NOT_COMPRESSING_AT_TOUCHDOWN
+    if not uw > 0.0:
+        return STAGE_TOUCHDOWN, _SR_GRF_UNDEFINED
+    return STAGE_TOUCHDOWN, 0
+
+
+@njit(cache=True, error_model="numpy")
+def step_finish_nb(apex, model, rec, t_end, y_end, t_gx, y_gx):
+    """A step from take-off to the next apex, after a stance that ended with take-off.
+
+    Fills the take-off state, the stance's work integrals and the zero of the horizontal GRF,
+    then (if the runner rises) the flight up, the next apex (``zdot = 0`` exactly) and the
+    time-mean trunk angle over the step into ``rec``. Returns the stage and reason code
+    (:data:`STAGE_APEX_NEXT` and 0, or :data:`STAGE_TAKEOFF` and ``no_apex_after_takeoff``).
+    """
+    g = model[6]
+    rec[REC_STANCE] = t_end
+    to = rec[REC_TAKEOFF]
+    for i in range(6):
+        to[i] = y_end[i]
+        rec[REC_GX_STATE.start + i] = y_gx[i]
+    rec[REC_W_HIP] = y_end[W_HIP]
+    rec[REC_W_HIP_POS] = y_end[W_HIP_POS]
+    rec[REC_W_DAMPER] = y_end[8]
+    rec[REC_T_GX] = t_gx
+    if not to[4] > 0.0:
+        return STAGE_TAKEOFF, _SR_NO_APEX_AFTER_TAKEOFF
+    t_up = to[4] / g
+    rec[REC_T_UP] = t_up
+    nxt = rec[REC_NEXT_APEX]
+    flight_into(to, t_up, g, nxt)
+    nxt[4] = 0.0  # exactly at apex
+    t_td = rec[REC_T_DOWN]
+    total = t_td + t_end + t_up
+    rec[REC_THETA_MEAN] = (
+        _theta_integral(apex, t_td) + y_end[9] + _theta_integral(to, t_up)
+    ) / total
+    return STAGE_APEX_NEXT, 0
+
+
+@njit(cache=True, error_model="numpy")
+def step_nb(
+    apex,
+    theta_l,
+    theta_vp,
+    z_ground,
+    model,
+    rtol,
+    atol,
+    h_init,
+    max_steps,
+    node_t,
+    node_y,
+    node_k,
+    root_t,
+    root_w,
+    times,
+    samples,
+    p,
+    rec,
+):
+    """One step of the fast engine in one call: :func:`step_prepare_nb`, the stance
+    (:func:`stance_nb`, with ``times.size`` samples) and :func:`step_finish_nb`.
+
+    Returns ``stage, reason, stance_status, n_rhs, n_roots`` (``stance_status``: key of
+    :data:`STATUS`, -1 if no stance was integrated).
+    """
+    rec[:] = np.nan
+    stage, reason = step_prepare_nb(apex, theta_l, theta_vp, z_ground, model, p, rec)
+    if reason != 0:
+        return stage, reason, -1, 0, 0
+    y0 = np.zeros(N_STATE)
+    y0[:6] = rec[REC_TOUCHDOWN]
+    status, t_end, y_end, t_gx, y_gx, n_rhs, n_roots = stance_nb(
+        y0,
+        p,
+        rtol,
+        atol,
+        model[10],
+        h_init,
+        max_steps,
+        node_t,
+        node_y,
+        node_k,
+        root_t,
+        root_w,
+        times,
+        samples,
+    )
+    rec[REC_STANCE] = t_end
+    if status != 0:
+        return STAGE_STANCE, 0, status, n_rhs, n_roots
+    stage, reason = step_finish_nb(apex, model, rec, t_end, y_end, t_gx, y_gx)
+    return stage, reason, status, n_rhs, n_roots
+
+
+# ----------------------------------------------------------------------------- post-processing
+#: Rows of the series array of :func:`stance_series_nb`, in the order of
+#: ``vprun.tslip.quantities.SERIES_VARIABLES``.
+SERIES_NAMES = (
+    "com_x_m",
+    "com_z_m",
+    "com_xdot_m_per_s",
+    "com_zdot_m_per_s",
+    "trunk_angle_deg",
+    "grf_x_bw",
+    "grf_z_bw",
+    "hip_torque_nm",
+    "leg_length_m",
+    "kinetic_energy_j",
+    "potential_energy_j",
+    "spring_energy_j",
+    "hip_work_cum_j",
+    "damper_work_cum_j",
+)
+#: Columns of the peak array of :func:`stance_series_nb`: refined maxima of the vertical GRF
+#: and of the horizontal GRF's magnitude (N), of the trunk angle and of its negative (rad), of
+#: the leg compression ``l0 - l`` (m).
+PEAK_NAMES = ("grf_z", "abs_grf_x", "theta", "minus_theta", "deflection")
+_RAD_TO_DEG = 180.0 / math.pi  # numpy.degrees multiplies by this
+
+
+@register_jitable
+def _refined_row_max(v):
+    """Maximum of ``v`` (first one), refined by the parabola through it and its neighbours
+    when it is interior (``b - (a - c)^2 / (8 (a - 2 b + c))``)."""
+    n = v.size
+    i = 0
+    for j in range(1, n):
+        if v[j] > v[i]:
+            i = j
+    b = v[i]
+    if 0 < i < n - 1:
+        a = v[i - 1]
+        c = v[i + 1]
+        den = a - 2 * b + c
+        if den != 0.0:
+            d = a - c
+            return b - 0.125 * (d * d) / den
+    return b
+
+
+@njit(cache=True, error_model="numpy")
+def stance_series_nb(y, p, rows, zg, bw, r_hc, series, peaks, hip_x, hip_z, grf):
+    """Stance series and sample-based peaks of stacked steps, one pass over the samples.
+
+    Parameters
+    ----------
+    y : array (k, n, 10)
+        Stance samples of ``k`` steps.
+    p : array (k, 16)
+        Their parameter vectors (:data:`PARAM_NAMES`).
+    rows : int array (k,)
+        Row of each step in ``series`` and ``peaks``.
+    zg : array (k,)
+        Ground height of each step's contact (m).
+    bw, r_hc : float
+        Body weight (N) and hip-to-CoM distance (m).
+    series : array (14, n_rows, n)
+        Receives :data:`SERIES_NAMES` (the units of ``vprun.tslip.quantities.SERIES_VARIABLES``).
+    peaks : array (n_rows, 5)
+        Receives :data:`PEAK_NAMES`.
+    hip_x, hip_z : array (k, n)
+        Receive the foot's position relative to the hip (m), for the VP.
+    grf : array (k, n, 2)
+        Receives the GRF (N).
+    """
+    k_steps, n = y.shape[0], y.shape[1]
+    work = np.empty((5, n))
+    for s in range(k_steps):
+        r = rows[s]
+        m, J, k_leg, l0 = p[s, 0], p[s, 1], p[s, 2], p[s, 4]
+        g, xf, zf = p[s, 6], p[s, 9], p[s, 10]
+        z0 = zg[s]
+        for i in range(n):
+            ys = y[s, i]
+            ll, ld, fa, gx, gz, tau, phid, uw = _leg_and_grf(ys, p[s])
+            xd, zd, thd = ys[3], ys[4], ys[5]
+            series[0, r, i] = ys[0] - xf
+            series[1, r, i] = ys[1] - z0
+            series[2, r, i] = xd
+            series[3, r, i] = zd
+            series[4, r, i] = ys[2] * _RAD_TO_DEG
+            series[5, r, i] = gx / bw
+            series[6, r, i] = gz / bw
+            series[7, r, i] = tau
+            series[8, r, i] = ll
+            series[9, r, i] = 0.5 * m * (xd * xd + zd * zd) + 0.5 * J * (thd * thd)
+            series[10, r, i] = m * g * (ys[1] - z0)
+            dl = l0 - ll
+            series[11, r, i] = 0.5 * k_leg * (dl * dl)
+            series[12, r, i] = ys[6]
+            series[13, r, i] = ys[8]
+            work[0, i] = gz
+            work[1, i] = abs(gx)
+            work[2, i] = ys[2]
+            work[3, i] = -ys[2]
+            work[4, i] = dl
+            hip_x[s, i] = xf - (ys[0] + r_hc * math.sin(ys[2]))
+            hip_z[s, i] = zf - (ys[1] - r_hc * math.cos(ys[2]))
+            grf[s, i, 0] = gx
+            grf[s, i, 1] = gz
+        for j in range(5):
+            peaks[r, j] = _refined_row_max(work[j])
