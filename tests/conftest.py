@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import helpers.project
 import pytest
 import yaml
 from helpers.project import (  # noqa: F401  (re-exported for the tests)
@@ -20,6 +21,7 @@ from helpers.project import (  # noqa: F401  (re-exported for the tests)
     copy_project,
     run_snakemake,
     small_configs,
+    subprocess_env,
     write_config,
 )
 
@@ -32,6 +34,20 @@ def root() -> Path:
 @pytest.fixture()
 def default_config() -> dict:
     return yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+
+
+@pytest.fixture(scope="session", autouse=True)
+def shared_numba_cache(tmp_path_factory) -> Path:
+    """One numba cache for every Snakemake run of the session (``helpers.project.subprocess_env``).
+
+    The session's first build compiles the kernels into it (a cold compile, as in a fresh
+    clone); later builds load them. Only the commands the tests start get it: numba in the
+    test process itself keeps its own cache.
+    """
+    path = tmp_path_factory.mktemp("numba-cache")
+    helpers.project.NUMBA_CACHE = path
+    yield path
+    helpers.project.NUMBA_CACHE = None
 
 
 @pytest.fixture(scope="session")

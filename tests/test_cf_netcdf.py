@@ -10,6 +10,7 @@ from __future__ import annotations
 import json
 import subprocess
 import sys
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import cf_units
@@ -29,6 +30,8 @@ from vprun.outputs import (
 
 GLOBALS = ("title", "source", "history", "references", "Conventions", "source_data")
 CHECKER = str(Path(sys.executable).parent / "compliance-checker")
+#: Checker processes at a time (CI has two cores; the test process itself only waits).
+CHECKER_PROCESSES = 2
 
 
 def _dataset() -> xr.Dataset:
@@ -166,10 +169,15 @@ def test_every_netcdf_of_a_small_build_passes_the_cf_checker(small_build, tmp_pa
     files = sorted((small_build / "results").rglob("*.nc"))
     assert len(files) >= 10, files  # preprocessed subjects, simulations, comparison
     assert any(_string_dimension_coordinates(f) for f in files)
-    # one checker run per file: its exit code and its warnings describe the last file it read
+    # one checker run per file: its exit code and its warnings describe the last file it read.
+    # The runs are independent processes (each a few seconds, most of it the checker's start-up),
+    # so they run two at a time; every run is then checked in file order exactly as before.
+    with ThreadPoolExecutor(max_workers=CHECKER_PROCESSES) as pool:
+        runs = list(
+            pool.map(lambda k: _check([files[k]], tmp_path / f"cf-{k}.json"), range(len(files)))
+        )
     problems, labelled_raised = {}, set()
-    for k, path in enumerate(files):
-        report, proc = _check([path], tmp_path / f"cf-{k}.json")
+    for path, (report, proc) in zip(files, runs, strict=True):
         assert list(report) == [str(path)], "the file is missing from the report"
         suite = report[str(path)]["cf:1.10"]
         assert suite["scored_points"] == suite["possible_points"] > 50, (

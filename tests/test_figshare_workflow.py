@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 import urllib.parse
 
 import pandas as pd
@@ -130,6 +131,12 @@ def test_the_figshare_route_runs_in_one_snakemake_call(small_build, fake, tmp_pa
 
     The fake figshare serves the small synthetic dataset in the paper's layout; before the
     checkpoint the first one-shot run failed with a bare KeyError: 'subject'.
+
+    The run starts from a copy of the session's small build without anything the data source
+    makes (the dataset, the trial sheet, the experiment and the comparison): the simulation
+    half reads no data, so it is the same for every source and is not rebuilt (checked below);
+    everything the route is about (download, checkpoint, the per-subject jobs it adds, the
+    analysis, the manifest) runs in the one call, as in a fresh clone.
     """
     import shutil
     import subprocess
@@ -141,9 +148,17 @@ def test_the_figshare_route_runs_in_one_snakemake_call(small_build, fake, tmp_pa
     for k, rel in enumerate(sorted(trials["file"])):
         fake.add(100 + k, rel.split("/")[-1], (dataset / rel).read_bytes())
     fake.add(99, "subjects.csv", (dataset / "subjects.csv").read_bytes())
-    work = copy_project(tmp_path / "project")
+    work = tmp_path / "project"
+    shutil.copytree(small_build, work, symlinks=True)
+    for made_from_data in ("dataset", "data", "exp", "compare"):
+        shutil.rmtree(work / "results" / made_from_data)
     write_config(work / "figshare.yaml", figshare_config(fake, page_size=100))
     proc = run_snakemake(work, "-c2", *small_configs("figshare.yaml"), timeout=1800)
+    for rel in ("results/sim/base_gait.nc", "results/sim/stepdown.nc"):
+        assert (work / rel).stat().st_mtime == (small_build / rel).stat().st_mtime, rel
+    log = proc.stdout + proc.stderr
+    for job in ("rule download_figshare", "checkpoint adapt_figshare"):
+        assert re.search(rf"^(local)?{job}:$", log, re.MULTILINE), job
     assert "KeyError" not in proc.stderr
     vp = pd.read_csv(work / "results/exp/vp_per_subject.csv", dtype={"subject": str})
     assert sorted(set(vp["subject"])) == ["S01", "S02", "S03"]

@@ -13,7 +13,7 @@ import subprocess
 import time
 
 import pytest
-from conftest import BIN, SNAKEMAKE, copy_project, run_snakemake
+from conftest import SNAKEMAKE, copy_project, run_snakemake, subprocess_env
 from conftest import small_configs as _configs
 
 PROFILE = ["--workflow-profile", "workflow/profiles/default"]
@@ -27,11 +27,10 @@ def _checksums(work):
 @pytest.mark.integration
 def test_killed_run_then_rerun_equals_clean_build(small_build, tmp_path):
     work = copy_project(tmp_path / "proj")
-    env = dict(os.environ, PATH=f"{BIN}{os.pathsep}{os.environ.get('PATH', '')}")
     proc = subprocess.Popen(
         [SNAKEMAKE, "-c2", *PROFILE, *_configs()],
         cwd=work,
-        env=env,
+        env=subprocess_env(),
         stdout=subprocess.DEVNULL,
         stderr=subprocess.DEVNULL,
         start_new_session=True,

@@ -8,13 +8,12 @@ it is, the block must run like any other.
 
 from __future__ import annotations
 
-import os
 import re
 import subprocess
 import warnings
 
 import pytest
-from helpers.project import BIN, ROOT, copy_project
+from helpers.project import BIN, ROOT, copy_project, subprocess_env
 
 TUTORIAL = ROOT / "docs" / "tutorial.md"
 FENCE = re.compile(r"(<!-- tutorial-test: setup -->\n)?```bash\n(.*?)```", re.S)
@@ -59,8 +58,7 @@ def test_the_tutorial_has_one_setup_block_and_commands_for_every_section():
 @pytest.mark.integration
 def test_every_command_of_the_tutorial_runs(tmp_path):
     work = copy_project(tmp_path / "vprun")
-    env = dict(os.environ)
-    env["PATH"] = f"{BIN}{os.pathsep}{env.get('PATH', '')}"
+    env = subprocess_env()
     env.pop("VIRTUAL_ENV", None)
     skipped = []
     for k, (setup, code) in enumerate(tutorial_blocks()):

@@ -43,14 +43,36 @@ def copy_project(dest: Path) -> Path:
     return dest
 
 
-def run_snakemake(workdir: Path, *args: str, timeout: float = 1200, check: bool = True):
-    """Run Snakemake in ``workdir`` with this interpreter's environment."""
+#: The numba cache that every Snakemake run of this test session shares (set by conftest's
+#: session fixture ``shared_numba_cache``; None outside pytest: each project keeps its own).
+NUMBA_CACHE: Path | None = None
+
+
+def subprocess_env() -> dict[str, str]:
+    """The environment for Snakemake and the project's commands: this interpreter's bin first.
+
+    Within a test session, ``NUMBA_CACHE_DIR`` names the session's shared numba cache (unless
+    the caller's environment already sets one). The workflow only defaults ``NUMBA_CACHE_DIR``
+    to the project's ``.numba-cache/`` (workflow/rules/common.smk), so every build of the
+    session, each in its own copy of the project, loads the TSLIP kernels and the synthetic
+    generator's right-hand side that the session's first build compiled (about 15 s of CPU per
+    build, on the critical path of the simulation half) instead of compiling them again. The
+    cache is keyed by the source file (path, modification time, size), so a changed kernel is
+    compiled again; it is no output of the workflow, and no test is about where it lives.
+    """
     env = dict(os.environ)
     env["PATH"] = f"{BIN}{os.pathsep}{env.get('PATH', '')}"
+    if NUMBA_CACHE is not None:
+        env.setdefault("NUMBA_CACHE_DIR", str(NUMBA_CACHE))
+    return env
+
+
+def run_snakemake(workdir: Path, *args: str, timeout: float = 1200, check: bool = True):
+    """Run Snakemake in ``workdir`` with :func:`subprocess_env`."""
     proc = subprocess.run(
         [SNAKEMAKE, *args],
         cwd=workdir,
-        env=env,
+        env=subprocess_env(),
         capture_output=True,
         text=True,
         timeout=timeout,
