@@ -19,13 +19,20 @@ from vprun.tslip.kernels import (
     EVENTS,
     N_STATE,
     STATUS,
-    leg_checks_nb,
     stance_events_into,
     stance_nb,
     stance_rhs_into,
 )
 
-__all__ = ["SolverSettings", "StanceResult", "integrate_stance", "compile_kernels", "ENGINES"]
+__all__ = [
+    "SolverSettings",
+    "StanceResult",
+    "integrate_stance",
+    "stance_buffers",
+    "check_root_count",
+    "compile_kernels",
+    "ENGINES",
+]
 
 ENGINES = ("fast", "reference")
 
@@ -83,7 +90,7 @@ MAX_HIP_POWER_ROOTS = 256
 _BUFFERS: dict[int, tuple[np.ndarray, ...]] = {}
 
 
-def _buffers(max_steps: int) -> tuple[np.ndarray, ...]:
+def stance_buffers(max_steps: int) -> tuple[np.ndarray, ...]:
     """Node and root buffers of the fast integrator (reused: one stance at a time)."""
     if max_steps not in _BUFFERS:
         _BUFFERS[max_steps] = (
@@ -96,8 +103,14 @@ def _buffers(max_steps: int) -> tuple[np.ndarray, ...]:
     return _BUFFERS[max_steps]
 
 
+def check_root_count(n_roots: int) -> None:
+    """Fail loudly where a stance had more hip-power roots than the buffer holds."""
+    if n_roots >= MAX_HIP_POWER_ROOTS:  # pragma: no cover - a chattering hip power
+        raise RuntimeError(f"more than {MAX_HIP_POWER_ROOTS} hip-power roots in one stance")
+
+
 def _fast(y0, p, settings, t_max, n_samples):
-    node_t, node_y, node_k, root_t, root_w = _buffers(settings.max_steps)
+    node_t, node_y, node_k, root_t, root_w = stance_buffers(settings.max_steps)
     times = np.empty(n_samples)
     samples = np.empty((n_samples, N_STATE))
     status, t_end, y_end, t_gx, y_gx, n_rhs, n_roots = stance_nb(
@@ -116,8 +129,7 @@ def _fast(y0, p, settings, t_max, n_samples):
         times,
         samples,
     )
-    if n_roots >= MAX_HIP_POWER_ROOTS:  # pragma: no cover - a chattering hip power
-        raise RuntimeError(f"more than {MAX_HIP_POWER_ROOTS} hip-power roots in one stance")
+    check_root_count(n_roots)
     return STATUS[status], t_end, y_end, t_gx, y_gx, times, samples, n_rhs
 
 
@@ -208,33 +220,28 @@ def integrate_stance(
 def compile_kernels() -> int:
     """Compile (or load from numba's on-disk cache) every kernel a simulation job uses.
 
-    Runs one stance of the default model from a touch-down near the base gait, with samples and
-    outputs, so that the workflow's warm-up job (rule ``numba_warmup``) writes the cache before
-    the simulation jobs fan out. Returns the right-hand-side evaluations of that stance.
+    Runs one step of the default model from an apex near the base gait through the fast engine
+    (the compiled step with its stance), with samples and their post-processing, and that
+    stance on its own, so that the workflow's warm-up job (rule ``numba_warmup``) writes the
+    cache before the simulation jobs fan out. Kernels that only tests and analyses call
+    (``stance_outputs``, ``leg_checks_nb``) compile where they are used. Returns the
+    right-hand-side evaluations of the stance.
     """
-    from vprun.tslip.model import (
-        TSLIPParams,
-        flight_state,
-        foot_position,
-        stance_outputs,
-        stance_outputs_stacked,
-        stance_param_vector,
-        touchdown_time,
-    )
+    from vprun.tslip.gait import step
+    from vprun.tslip.model import TSLIPParams, touchdown_time
+    from vprun.tslip.quantities import gait_quantities
 
     prm = TSLIPParams()
     apex = np.array([0.0, 1.043, -0.177, 5.0, 0.0, 0.419])
     theta_l = math.radians(66.0)
-    t_td = touchdown_time(apex, theta_l, params=prm, z_ground=0.0)
-    td = flight_state(apex, t_td, g=prm.gravity_m_per_s2)
-    xf, zf = foot_position(td, theta_l, params=prm)
-    p = stance_param_vector(prm, r_vp=0.3, theta_vp=math.radians(-180.0), x_foot=xf, z_foot=zf)
-    y0 = np.zeros(N_STATE)
-    y0[:6] = td
-    leg_checks_nb(y0, p)  # the touch-down checks of every step
-    st = integrate_stance(td, p, settings=SolverSettings(), t_max=1.0, n_samples=5)
-    stance_outputs(st.samples, p)
-    stance_outputs_stacked(st.samples[None], p[None])
-    if st.status != "ok":  # pragma: no cover - a fixed, tested state
-        raise RuntimeError(f"warm-up stance did not finish: {st.status}")
+    touchdown_time(apex, theta_l, params=prm, z_ground=0.0)
+    res = step(
+        apex, params=prm, theta_l=theta_l, r_vp=0.3, theta_vp=math.radians(-180.0), n_samples=5
+    )
+    if not res.ok:  # pragma: no cover - a fixed, tested state
+        raise RuntimeError(f"warm-up step did not finish: {res.status} {res.reason}")
+    gait_quantities([res], prm)
+    st = integrate_stance(
+        res.touchdown, res.stance_params, settings=SolverSettings(), t_max=1.0, n_samples=5
+    )
     return st.n_rhs
