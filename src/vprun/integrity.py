@@ -23,19 +23,9 @@ from collections.abc import Iterable
 from pathlib import Path
 
 from vprun.outputs import PRODUCTION_DIR, production_record_path, write_text
-from vprun.provenance import config_hash, file_sha256
+from vprun.provenance import INTEGRITY_NAMES, config_hash, file_sha256
 
-__all__ = [
-    "IntegrityError",
-    "check_production",
-    "integrity_command",
-    "clean_stale",
-    "dataset_folder",
-    "stale_files",
-    "verify_results",
-    "write_manifest",
-    "MANIFEST_EXCLUDE",
-]
+__all__ = list(INTEGRITY_NAMES)
 
 #: Files under ``results/`` that the manifest leaves out: the manifest itself,
 #: the HTML report (made afterwards by ``snakemake --report``, it embeds a

@@ -187,7 +187,8 @@ def all_drops_fall_warning(recovery_csv: str | os.PathLike[str]) -> str | None:
 
 # The integrity checks live in vprun.integrity (which uses the hashes above); they are served from
 # here when asked for, so that neither module imports the other while it is being imported.
-_INTEGRITY = (
+#: The names :mod:`vprun.integrity` defines and this module serves (its ``__all__`` is this list).
+INTEGRITY_NAMES = (
     "IntegrityError",
     "check_production",
     "integrity_command",
@@ -198,11 +199,11 @@ _INTEGRITY = (
     "write_manifest",
     "MANIFEST_EXCLUDE",
 )
-__all__ += list(_INTEGRITY)
+__all__ += list(INTEGRITY_NAMES)
 
 
 def __getattr__(name: str):
-    if name in _INTEGRITY:
+    if name in INTEGRITY_NAMES:
         from vprun import integrity
 
         return getattr(integrity, name)

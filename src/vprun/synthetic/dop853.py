@@ -24,22 +24,21 @@ import numpy as np
 from numba import njit
 from scipy.integrate._ivp import dop853_coefficients as _dop
 
+from vprun.dop853_control import (
+    E3_WEIGHT,
+    ERROR_EXPONENT,
+    INTERPOLATOR_POWER,
+    MAX_FACTOR,
+    MIN_FACTOR,
+    N_STAGES,
+    N_STAGES_EXTENDED,
+    SAFETY,
+)
 from vprun.synthetic.dynamics import StanceSpec, _stance_rhs, simulate_stance
 
 __all__ = ["StanceSolution", "compile_kernels", "stance_dop853"]
 
 N_STATE = 4
-N_STAGES = _dop.N_STAGES  # 12
-N_STAGES_EXTENDED = _dop.N_STAGES_EXTENDED  # 16: 3 extra stages for the continuous extension
-INTERPOLATOR_POWER = _dop.INTERPOLATOR_POWER  # 7
-#: Step-size control of ``scipy.integrate._ivp.rk``: new step = old step x SAFETY x err ** (-1/8)
-#: (error estimator of order 7), clipped to [MIN_FACTOR, MAX_FACTOR].
-SAFETY = 0.9
-MIN_FACTOR = 0.2
-MAX_FACTOR = 10.0
-ERROR_EXPONENT = -1.0 / (7 + 1)
-#: Weight of the 3rd-order error estimate in DOP853's combined error norm.
-E3_WEIGHT = 0.01
 
 _A = np.ascontiguousarray(_dop.A, dtype=np.float64)  # (16, 16): main rows 0-11, extra 13-15
 _C = np.ascontiguousarray(_dop.C, dtype=np.float64)

@@ -23,7 +23,7 @@ from vprun.tslip.engine import (
     stance_buffers,
 )
 from vprun.tslip.kernels import N_STATE, STATUS
-from vprun.tslip.model import FallLimits, TSLIPParams
+from vprun.tslip.model import FallLimits, TSLIPParams, body_parameters
 
 __all__ = [
     "APEX_STATE",
@@ -88,13 +88,7 @@ def model_vector(params: TSLIPParams, *, r_vp: float, limits: FallLimits) -> np.
     """The model vector of the compiled step (layout :data:`vprun.tslip.kernels.MODEL_NAMES`)."""
     return np.array(
         [
-            params.mass_kg,
-            params.inertia_kgm2,
-            params.stiffness_n_per_m,
-            params.damping_n_s_per_m2,
-            params.leg_length_m,
-            params.hip_to_com_m,
-            params.gravity_m_per_s2,
+            *body_parameters(params),
             float(r_vp),
             limits.min_com_height_m,
             limits.max_trunk_angle_rad,

@@ -58,6 +58,17 @@ from numba import njit
 from numba.extending import register_jitable
 from scipy.integrate._ivp import dop853_coefficients as _dop
 
+from vprun.dop853_control import (
+    E3_WEIGHT,
+    ERROR_EXPONENT,
+    INTERPOLATOR_POWER,
+    MAX_FACTOR,
+    MIN_FACTOR,
+    N_STAGES,
+    N_STAGES_EXTENDED,
+    SAFETY,
+)
+
 __all__ = [
     "N_STATE",
     "PARAM_NAMES",
@@ -170,26 +181,17 @@ _ST_TOO_MANY = _STATUS_CODE["too_many_steps"]
 _ST_GRF_UNDEFINED = _STATUS_CODE["grf_undefined"]
 
 # ----------------------------------------------------------------------------- step-size control
-#: Step-size control, as in ``scipy.integrate._ivp.rk``: a new step is the old one times
-#: ``SAFETY * err ** ERROR_EXPONENT``, clipped to ``[MIN_FACTOR, MAX_FACTOR]`` (no growth right
-#: after a rejection); ``ERROR_EXPONENT = -1 / (error_estimator_order + 1)`` with DOP853's
-#: error estimator of order 7.
-SAFETY = 0.9
-MIN_FACTOR = 0.2
-MAX_FACTOR = 10.0
+#: Step-size control as in ``scipy.integrate._ivp.rk`` (SAFETY, MIN_FACTOR, MAX_FACTOR,
+#: ERROR_EXPONENT, E3_WEIGHT, the stage counts): :mod:`vprun.dop853_control`, imported above.
 #: The fast integrator steps at this fraction of the configured tolerances. Without the kinked
 #: ``max(P_hip, 0)`` in the error norm it would take longer steps than the engine that
 #: integrated the kink; at half the tolerances its take-off states are as accurate as before
 #: (``benchmarks/bench_tslip.py`` records the error against a 1e-14 reference).
 TOL_SCALE = 0.5
-ERROR_ESTIMATOR_ORDER = 7
-ERROR_EXPONENT = -1.0 / (ERROR_ESTIMATOR_ORDER + 1)
 #: Factor on the step after a non-finite error estimate (the trial left the valid state space).
 NONFINITE_FACTOR = 0.2
 #: Smallest step (s) before the status ``step_size_underflow``.
 MIN_STEP_S = 1e-14
-#: Weight of the 3rd-order error estimate in DOP853's combined error norm (Hairer's ``0.01``).
-E3_WEIGHT = 0.01
 #: Root location on the dense output: stop when the bracket in the normalised step time
 #: ``x = (t - t_node) / h`` is below this (about 4 ulp of 1), at most ``ROOT_MAX_ITER`` steps.
 ROOT_XTOL = 1e-15
@@ -199,9 +201,6 @@ ROOT_MAX_ITER = 100
 POLISH_FD_STEP_S = 1e-7
 POLISH_MAX_FRACTION = 1e-3
 
-N_STAGES = _dop.N_STAGES  # 12
-N_STAGES_EXTENDED = _dop.N_STAGES_EXTENDED  # 16 (3 extra stages for the dense output)
-INTERPOLATOR_POWER = _dop.INTERPOLATOR_POWER  # 7
 _A = np.ascontiguousarray(_dop.A[:N_STAGES, :N_STAGES], dtype=np.float64)
 _B = np.ascontiguousarray(_dop.B, dtype=np.float64)
 _E3 = np.ascontiguousarray(_dop.E3, dtype=np.float64)

@@ -32,6 +32,7 @@ __all__ = [
     "EVENT_NAMES",
     "TSLIPParams",
     "FallLimits",
+    "body_parameters",
     "stance_param_vector",
     "stance_rhs_into",
     "stance_events_into",
@@ -166,6 +167,24 @@ class FallLimits:
             raise ValueError("FallLimits.max_stance_time_s must be > 0")
 
 
+def body_parameters(params: TSLIPParams) -> list[float]:
+    """The body's constants, first in both parameter vectors of the compiled kernels.
+
+    Mass (kg), trunk inertia (kg m^2), leg stiffness (N/m) and damping (N s/m^2), leg length (m),
+    hip-to-CoM distance (m), gravity (m/s^2): the leading entries of :func:`stance_param_vector`
+    and of the compiled step's model vector (:func:`vprun.tslip.gait.model_vector`).
+    """
+    return [
+        params.mass_kg,
+        params.inertia_kgm2,
+        params.stiffness_n_per_m,
+        params.damping_n_s_per_m2,
+        params.leg_length_m,
+        params.hip_to_com_m,
+        params.gravity_m_per_s2,
+    ]
+
+
 def stance_param_vector(
     params: TSLIPParams,
     *,
@@ -183,13 +202,7 @@ def stance_param_vector(
     lim = limits or FallLimits()
     return np.array(
         [
-            params.mass_kg,
-            params.inertia_kgm2,
-            params.stiffness_n_per_m,
-            params.damping_n_s_per_m2,
-            params.leg_length_m,
-            params.hip_to_com_m,
-            params.gravity_m_per_s2,
+            *body_parameters(params),
             float(r_vp),
             float(theta_vp),
             float(x_foot),
