@@ -18,13 +18,13 @@ import scipy.signal  # noqa: F401
 
 from vprun.experiment.subject import preprocess_subject
 from vprun.experiment.trial import PreprocessSettings
-from vprun.experiment.workers import map_in_order
 from vprun.io.c3d import read_trial
 from vprun.io.lab import lab_profile_for
 from vprun.logs import script_logging
 from vprun.outputs import data_source, write_csv, write_netcdf
 from vprun.provenance import netcdf_provenance
 from vprun.settings import LabSettings
+from vprun.workers import map_in_order
 
 
 def _paths(value) -> list[str]:

@@ -26,8 +26,6 @@ plots
     The experiment figures.
 errors
     ``TrialUnusableError`` (a recorded exclusion), ``DegenerateLinesError``.
-workers
-    Per-subject tasks in forked worker processes, results in input order.
 
 All functions work in SI units in the lab frame of the data contract (docs/data-contract.md)
 (X forward, Y left, Z up); paper units appear only in tables and figures.

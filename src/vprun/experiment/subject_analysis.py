@@ -37,7 +37,7 @@ from vprun.experiment.trial import (
     STEPS,
 )
 from vprun.experiment.virtual_point import r_squared
-from vprun.experiment.workers import map_in_order
+from vprun.workers import map_in_order
 
 __all__ = ["analyse_subject", "analyse_files", "SubjectAnalysis", "TRIAL_RECORD_COLUMNS"]
 

@@ -13,10 +13,8 @@ quantity, evaluated on the noise-free analog samples (see config/README.md,
 
 from __future__ import annotations
 
-import contextlib
 import functools
 import math
-import multiprocessing
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -43,6 +41,7 @@ from vprun.synthetic.truths import (
     r_squared_lines,
     trial_truths,
 )
+from vprun.workers import iter_in_order
 
 __all__ = [
     "STANCE_THRESHOLD_N",
@@ -263,21 +262,16 @@ def generate_dataset(
     jobs = [(by_id[sid][0], cond, trial, file) for sid, cond, trial, file in trials]
     one = functools.partial(_write_trial_file, subjects=subjects, settings=settings, out=out)
     rows, lines = [], {}
-    with contextlib.ExitStack() as stack:
-        if workers > 1 and len(jobs) > 1:
-            # compile (or load) the stance integrator once, here, before the workers fork
-            compile_kernels()
-            ctx = multiprocessing.get_context("fork")
-            pool = stack.enter_context(ctx.Pool(min(workers, len(jobs))))
-            truths = pool.imap(one, jobs, chunksize=1)  # in the order of the jobs
-        else:
-            truths = map(one, jobs)
-        for (sid, cond, _, _), truth in zip(
-            trials, progress(truths, "synthetic trials", total=len(jobs)), strict=True
-        ):
-            for row in truth:
-                lines.setdefault((sid, cond, row["step"]), []).append(row.pop("_lines"))
-                rows.append(row)
+    if workers > 1 and len(jobs) > 1:
+        # compile (or load) the stance integrator once, here, before the workers fork
+        compile_kernels()
+    truths = iter_in_order(lambda k: one(jobs[k]), len(jobs), workers=workers)
+    for (sid, cond, _, _), truth in zip(
+        trials, progress(truths, "synthetic trials", total=len(jobs)), strict=True
+    ):
+        for row in truth:
+            lines.setdefault((sid, cond, row["step"]), []).append(row.pop("_lines"))
+            rows.append(row)
     truth = pd.DataFrame(rows)[TRUTH_COLUMNS]
     subj_rows = []
     for (sid, cond, step), grp in truth.groupby(["subject", "condition", "step"], sort=False):

@@ -1,4 +1,4 @@
-"""map_in_order: per-subject tasks in forked workers, results in the order of the items."""
+"""map_in_order and iter_in_order: tasks in forked workers, results in the order of the items."""
 
 from __future__ import annotations
 
@@ -7,7 +7,7 @@ import time
 
 import pytest
 
-from vprun.experiment.workers import map_in_order
+from vprun.workers import iter_in_order, map_in_order
 
 
 def _slow_first(k: int) -> tuple[int, int]:
@@ -48,3 +48,11 @@ def test_an_error_in_a_task_is_raised_to_the_caller():
         map_in_order(task, 4, workers=2)
     # and the next call works (the task slot was released)
     assert map_in_order(lambda k: -k, 3, workers=2) == [0, -1, -2]
+
+
+def test_a_second_pool_inside_a_running_one_is_refused():
+    outer = iter_in_order(_slow_first, 3, workers=2)
+    next(outer)
+    with pytest.raises(RuntimeError, match="does not nest"):
+        map_in_order(_slow_first, 2, workers=2)
+    assert list(outer) == [(1, 1), (2, 4)]
